@@ -1,0 +1,325 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * Feature recovery on a discrete surface (Löhner 1996, §2).
+ *
+ * Terms: a feature edge is any edge that is not smooth (see the header for the
+ * kinds); a corner is a vertex where a line must start or end; a line is a
+ * maximal chain of feature edges whose inner vertices are not corners.
+ *
+ * Passes:
+ *   1. classify every edge (data parallel, one kind per edge);
+ *   2. vertex -> feature edge rows (count, prefix sum, fill);
+ *   3. corners from the number, turn and kinds of the feature edges at each
+ *      vertex, and from the fans of faces around it;
+ *   4. trace lines from corners in ascending vertex order; then every chain
+ *      left is a closed loop without a corner: the first vertex met in
+ *      ascending order is its smallest, it becomes the loop's corner.
+ */
+#include "vtkRemeshFeatureDetection.h"
+
+#include "vtkMath.h"
+#include "vtkRemeshHostSurface.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace
+{
+//------------------------------------------------------------------------------
+struct ClassifyEdges
+{
+  const vtkRemeshHostSurface& Host;
+  const vtkRemeshFeatureDetection& Options;
+  const std::vector<char>& UserMarks;
+  double CosineFeatureAngle;
+  std::vector<vtkRemeshEdgeKind>& Kinds;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    const bool regions = !this->Options.FaceRegions.empty();
+    for (vtkIdType e = begin; e < end; ++e)
+    {
+      const vtkIdType count = this->Host.EdgeFaces.GetRowSize(e);
+      vtkRemeshEdgeKind kind = vtkRemeshEdgeKind::Smooth;
+      if (count > 2)
+      {
+        kind = vtkRemeshEdgeKind::NonManifold;
+      }
+      else if (count == 1)
+      {
+        kind = vtkRemeshEdgeKind::Boundary;
+      }
+      else
+      {
+        const vtkIdType* faces = this->Host.EdgeFaces.GetRow(e);
+        if (regions &&
+          this->Options.FaceRegions[faces[0]] != this->Options.FaceRegions[faces[1]])
+        {
+          kind = vtkRemeshEdgeKind::Region;
+        }
+        else if (this->UserMarks[e])
+        {
+          kind = vtkRemeshEdgeKind::User;
+        }
+        else if (this->Options.DetectRidges)
+        {
+          const double* n0 = this->Host.GetFaceNormal(faces[0]);
+          const double* n1 = this->Host.GetFaceNormal(faces[1]);
+          double cosine = vtkMath::Dot(n0, n1);
+          // Faces wound the same way along the edge disagree in orientation:
+          // compare one normal reversed, so a flip does not fake a ridge.
+          if (this->Host.RunsForward(faces[0], e) == this->Host.RunsForward(faces[1], e))
+          {
+            cosine = -cosine;
+          }
+          if (cosine < this->CosineFeatureAngle)
+          {
+            kind = vtkRemeshEdgeKind::Ridge;
+          }
+        }
+      }
+      this->Kinds[e] = kind;
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// Number of fans of faces around `vertex`: faces joined through the edges
+// they share at that vertex (any number of faces per edge).
+int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<vtkIdType>& parent)
+{
+  const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
+  const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
+  parent.resize(count);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](vtkIdType i) {
+    while (parent[i] != i)
+    {
+      i = parent[i] = parent[parent[i]];
+    }
+    return i;
+  };
+  int fans = static_cast<int>(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const vtkIdType f = faces[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType edge = host.FaceEdges[3 * f + k];
+      const auto& ends = host.Edges[edge];
+      if (ends[0] != vertex && ends[1] != vertex)
+      {
+        continue;
+      }
+      const vtkIdType* edgeFaces = host.EdgeFaces.GetRow(edge);
+      for (vtkIdType j = 0; j < host.EdgeFaces.GetRowSize(edge); ++j)
+      {
+        if (edgeFaces[j] <= f)
+        {
+          continue;
+        }
+        // Faces of a vertex are sorted: find the other face's slot.
+        const vtkIdType other = static_cast<vtkIdType>(
+          std::lower_bound(faces, faces + count, edgeFaces[j]) - faces);
+        const vtkIdType a = root(i), b = root(other);
+        if (a != b)
+        {
+          parent[std::max(a, b)] = std::min(a, b);
+          --fans;
+        }
+      }
+    }
+  }
+  return fans;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface& host) const
+{
+  vtkRemeshFeatures features;
+  const vtkIdType numberOfEdges = host.GetNumberOfEdges();
+  const vtkIdType numberOfPoints = host.GetNumberOfPoints();
+
+  // 1. Edge kinds.
+  std::vector<char> userMarks(numberOfEdges, 0);
+  for (const auto& pair : this->UserEdges)
+  {
+    const vtkIdType edge = host.FindEdge(pair[0], pair[1]);
+    if (edge >= 0)
+    {
+      userMarks[edge] = 1;
+    }
+    else
+    {
+      ++features.UnmatchedUserSegments;
+    }
+  }
+  features.EdgeKinds.assign(numberOfEdges, vtkRemeshEdgeKind::Smooth);
+  ClassifyEdges classify{ host, *this, userMarks,
+    std::cos(vtkMath::RadiansFromDegrees(std::min(180.0, std::max(0.0, this->FeatureAngle)))),
+    features.EdgeKinds };
+  vtkSMPTools::For(0, numberOfEdges, classify);
+  for (vtkRemeshEdgeKind kind : features.EdgeKinds)
+  {
+    switch (kind)
+    {
+      case vtkRemeshEdgeKind::Smooth:
+        continue;
+      case vtkRemeshEdgeKind::Ridge:
+        ++features.NumberOfRidgeEdges;
+        break;
+      case vtkRemeshEdgeKind::Boundary:
+        ++features.NumberOfBoundaryEdges;
+        break;
+      case vtkRemeshEdgeKind::NonManifold:
+        ++features.NumberOfNonManifoldEdges;
+        break;
+      case vtkRemeshEdgeKind::Region:
+        ++features.NumberOfRegionEdges;
+        break;
+      case vtkRemeshEdgeKind::User:
+        ++features.NumberOfUserEdges;
+        break;
+    }
+    ++features.NumberOfFeatureEdges;
+  }
+
+  // 2. Vertex -> feature edges.
+  vtkRemeshCompressedRows vertexEdges;
+  vertexEdges.Offsets.assign(numberOfPoints + 1, 0);
+  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  {
+    if (features.EdgeKinds[e] != vtkRemeshEdgeKind::Smooth)
+    {
+      ++vertexEdges.Offsets[host.Edges[e][0] + 1];
+      ++vertexEdges.Offsets[host.Edges[e][1] + 1];
+    }
+  }
+  std::partial_sum(
+    vertexEdges.Offsets.begin(), vertexEdges.Offsets.end(), vertexEdges.Offsets.begin());
+  vertexEdges.Values.resize(vertexEdges.Offsets.back());
+  {
+    std::vector<vtkIdType> fill(vertexEdges.Offsets.begin(), vertexEdges.Offsets.end() - 1);
+    for (vtkIdType e = 0; e < numberOfEdges; ++e)
+    {
+      if (features.EdgeKinds[e] != vtkRemeshEdgeKind::Smooth)
+      {
+        vertexEdges.Values[fill[host.Edges[e][0]]++] = e;
+        vertexEdges.Values[fill[host.Edges[e][1]]++] = e;
+      }
+    }
+  }
+  auto otherEnd = [&](vtkIdType edge, vtkIdType vertex) {
+    return host.Edges[edge][0] == vertex ? host.Edges[edge][1] : host.Edges[edge][0];
+  };
+
+  // 3. Corners.
+  features.CornerReasons.assign(numberOfPoints, vtkRemeshCornerNone);
+  const double cosineCornerAngle =
+    std::cos(vtkMath::RadiansFromDegrees(std::min(180.0, std::max(0.0, this->CornerAngle))));
+  std::vector<vtkIdType> fanParent;
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    std::uint8_t reasons = vtkRemeshCornerNone;
+    const vtkIdType count = vertexEdges.GetRowSize(v);
+    const vtkIdType* edges = vertexEdges.GetRow(v);
+    if (count == 1)
+    {
+      reasons |= vtkRemeshCornerLineEnd;
+    }
+    else if (count > 2)
+    {
+      reasons |= vtkRemeshCornerJunction;
+    }
+    else if (count == 2)
+    {
+      if (features.EdgeKinds[edges[0]] != features.EdgeKinds[edges[1]])
+      {
+        reasons |= vtkRemeshCornerKindChange;
+      }
+      const double* p = host.GetPoint(v);
+      const double* a = host.GetPoint(otherEnd(edges[0], v));
+      const double* b = host.GetPoint(otherEnd(edges[1], v));
+      double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
+      double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
+      vtkMath::Normalize(incoming);
+      vtkMath::Normalize(outgoing);
+      if (vtkMath::Dot(incoming, outgoing) < cosineCornerAngle)
+      {
+        reasons |= vtkRemeshCornerTurn;
+      }
+    }
+    if (host.VertexFaces.GetRowSize(v) > 1 && CountFans(host, v, fanParent) > 1)
+    {
+      reasons |= vtkRemeshCornerNonManifold;
+      ++features.NumberOfNonManifoldVertices;
+    }
+    features.CornerReasons[v] = reasons;
+  }
+
+  // 4. Lines.
+  features.EdgeLine.assign(numberOfEdges, -1);
+  auto trace = [&](vtkIdType start, vtkIdType firstEdge) {
+    vtkRemeshLine line;
+    line.Kind = features.EdgeKinds[firstEdge];
+    line.Vertices.push_back(start);
+    const vtkIdType id = static_cast<vtkIdType>(features.Lines.size());
+    vtkIdType vertex = start, edge = firstEdge;
+    while (true)
+    {
+      features.EdgeLine[edge] = id;
+      line.Edges.push_back(edge);
+      vertex = otherEnd(edge, vertex);
+      line.Vertices.push_back(vertex);
+      if (features.CornerReasons[vertex] != vtkRemeshCornerNone)
+      {
+        break;
+      }
+      // Not a corner: exactly two feature edges, take the one not yet used.
+      const vtkIdType* edges = vertexEdges.GetRow(vertex);
+      edge = features.EdgeLine[edges[0]] < 0 ? edges[0] : edges[1];
+      if (features.EdgeLine[edge] >= 0)
+      {
+        break; // cannot happen on a consistent edge table; never loop forever
+      }
+    }
+    line.Closed = line.Vertices.front() == line.Vertices.back();
+    features.Lines.push_back(std::move(line));
+  };
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (features.CornerReasons[v] == vtkRemeshCornerNone)
+    {
+      continue;
+    }
+    for (vtkIdType i = 0; i < vertexEdges.GetRowSize(v); ++i)
+    {
+      const vtkIdType edge = vertexEdges.GetRow(v)[i];
+      if (features.EdgeLine[edge] < 0)
+      {
+        trace(v, edge);
+      }
+    }
+  }
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    for (vtkIdType i = 0; i < vertexEdges.GetRowSize(v); ++i)
+    {
+      const vtkIdType edge = vertexEdges.GetRow(v)[i];
+      if (features.EdgeLine[edge] < 0)
+      {
+        features.CornerReasons[v] |= vtkRemeshCornerLoopSeed;
+        trace(v, edge);
+      }
+    }
+  }
+  for (std::uint8_t reasons : features.CornerReasons)
+  {
+    features.NumberOfCorners += reasons != vtkRemeshCornerNone ? 1 : 0;
+  }
+  return features;
+}

@@ -1,0 +1,51 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshFeatureDetection
+ * @brief marks feature edges and corners of a host and chains them into lines.
+ *
+ * Consumes a vtkRemeshHostSurface and produces vtkRemeshFeatures (paper §2):
+ * - an edge kind per host edge: non-manifold (three or more faces), boundary
+ *   (one face), region border (its two faces carry different labels), user
+ *   (given in UserEdges), ridge (the normals of its two faces differ by more
+ *   than FeatureAngle; a face wound against its neighbour is compared with its
+ *   normal reversed, so a flip never fakes a ridge), else smooth — the first
+ *   that applies, in that order;
+ * - corners: vertices on exactly one feature edge, on more than two, on two
+ *   whose directions turn by more than CornerAngle or that are of different
+ *   kinds, and non-manifold vertices (faces around them form several fans);
+ * - lines: chains of feature edges from corner to corner; a closed chain with
+ *   no corner gets one at its smallest vertex id.
+ *
+ * Cost: linear in the number of edges. Identical result for any thread count.
+ */
+#ifndef vtkRemeshFeatureDetection_h
+#define vtkRemeshFeatureDetection_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for vtkRemeshFeatures
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkRemeshHostSurface;
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshFeatureDetection
+{
+public:
+  /// Dihedral angle (degrees) between face normals above which an edge is a ridge.
+  double FeatureAngle = 30.0;
+  /// Turn (degrees) between the two line edges at a vertex above which it is a corner.
+  double CornerAngle = 45.0;
+  /// Optional region label per host face; edges between different labels are lines.
+  std::vector<int> FaceRegions;
+  /// Optional user feature edges as host vertex pairs.
+  std::vector<std::array<vtkIdType, 2>> UserEdges;
+  /// Mark ridges (off: only boundary, non-manifold, region and user edges).
+  bool DetectRidges = true;
+
+  vtkRemeshFeatures Execute(const vtkRemeshHostSurface& host) const;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshFeatureDetection.h

@@ -1,0 +1,79 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshHostSurface
+ * @brief the input triangulation with its edge table, neighbours and normals.
+ *
+ * Built once from a vtkRemeshPreparedSurface; every later stage reads it.
+ * Holds points (double), triangles, the vertex-to-face rows, the edge table
+ * (each edge once, smaller vertex first) with the faces on each edge, the
+ * three edges of each face (edge k joins corners k and k+1) and unit face
+ * normals and areas.
+ *
+ * Orientation: faces are made consistent across manifold edges, per
+ * edge-connected component, by a breadth-first walk; the orientation held by
+ * the larger area of a component wins. Edges that were inconsistent before,
+ * faces that were flipped, and edges that stay inconsistent (a non-orientable
+ * component) are counted. Non-manifold edges do not carry orientation.
+ *
+ * Cost: linear in the number of faces (edges found per smallest vertex).
+ */
+#ifndef vtkRemeshHostSurface_h
+#define vtkRemeshHostSurface_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for vtkRemeshPreparedSurface
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshHostSurface
+{
+public:
+  std::vector<double> Points;                 ///< 3 per vertex
+  std::vector<vtkIdType> Triangles;           ///< 3 per face, consistently oriented
+  std::vector<std::array<vtkIdType, 2>> Edges; ///< (smaller, larger) vertex
+  std::vector<vtkIdType> FaceEdges;           ///< 3 per face: edge k joins corners k, k+1
+  vtkRemeshCompressedRows EdgeFaces;          ///< faces of each edge, ascending
+  vtkRemeshCompressedRows VertexFaces;        ///< faces of each vertex, ascending
+  std::vector<double> FaceNormals;            ///< 3 per face, unit (zero if degenerate)
+  std::vector<double> FaceAreas;              ///< per face
+  std::vector<char> FaceFlipped;              ///< per face: reversed by orientation repair
+  std::array<double, 6> Bounds{ { 0, 0, 0, 0, 0, 0 } };
+
+  vtkIdType NumberOfComponents = 0;         ///< edge-connected components
+  vtkIdType InconsistentEdges = 0;          ///< manifold edges wound the same way, as read
+  vtkIdType ReorientedFaces = 0;            ///< faces flipped by orientation repair
+  vtkIdType NonOrientableEdges = 0;         ///< still inconsistent after repair
+
+  /// Options of Build().
+  struct Options
+  {
+    bool RepairOrientation = true;
+  };
+
+  /// Builds the host from a prepared surface (which must have Status.Ok).
+  static vtkRemeshHostSurface Build(const vtkRemeshPreparedSurface& prepared, const Options& options);
+  static vtkRemeshHostSurface Build(const vtkRemeshPreparedSurface& prepared)
+  {
+    return Build(prepared, Options());
+  }
+
+  vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->Points.size() / 3); }
+  vtkIdType GetNumberOfFaces() const { return static_cast<vtkIdType>(this->Triangles.size() / 3); }
+  vtkIdType GetNumberOfEdges() const { return static_cast<vtkIdType>(this->Edges.size()); }
+  const double* GetPoint(vtkIdType vertex) const { return this->Points.data() + 3 * vertex; }
+  const double* GetFaceNormal(vtkIdType face) const { return this->FaceNormals.data() + 3 * face; }
+
+  /// True if `face` runs along `edge` from its smaller to its larger vertex.
+  bool RunsForward(vtkIdType face, vtkIdType edge) const;
+
+  /// The corner index k (0..2) of `face` whose edge k is `edge`, or -1.
+  int LocalEdge(vtkIdType face, vtkIdType edge) const;
+
+  /// The edge joining vertices a and b, or -1 if there is none.
+  vtkIdType FindEdge(vtkIdType a, vtkIdType b) const;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshHostSurface.h

@@ -1,0 +1,244 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * Patches of a discrete surface (Löhner 1996, §2).
+ *
+ * Passes:
+ *   1. flood fill: faces are joined across smooth edges (which always have
+ *      two faces); seeds are taken in ascending face order so patch ids are
+ *      deterministic;
+ *   2. the patches on either side of each line, from its first edge;
+ *   3. boundary loops: every (face, local edge) on a feature edge is a
+ *      boundary half-edge of the face's patch; from its end vertex the next
+ *      one is found by turning around that vertex through the patch's faces
+ *      across smooth edges until a feature edge is met;
+ *   4. each loop, started at a corner, is cut into the lines it runs along.
+ */
+#include "vtkRemeshPatchRecovery.h"
+
+#include "vtkRemeshHostSurface.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+namespace
+{
+//------------------------------------------------------------------------------
+struct LoopWalk
+{
+  std::vector<vtkIdType> Vertices; // Vertices[i] -> Vertices[i+1] along Edges[i]
+  std::vector<vtkIdType> Edges;
+};
+
+//------------------------------------------------------------------------------
+// Local index (0..2) of `vertex` in `face`, or -1.
+int Corner(const vtkRemeshHostSurface& host, vtkIdType face, vtkIdType vertex)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (host.Triangles[3 * face + k] == vertex)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
+  const vtkRemeshHostSurface& host, vtkRemeshFeatures& features) const
+{
+  vtkRemeshPatches patches;
+  const vtkIdType numberOfFaces = host.GetNumberOfFaces();
+  auto isFeature = [&](vtkIdType edge) {
+    return features.EdgeKinds[edge] != vtkRemeshEdgeKind::Smooth;
+  };
+
+  // 1. Flood fill.
+  patches.FacePatch.assign(numberOfFaces, -1);
+  std::vector<vtkIdType> queue;
+  queue.reserve(numberOfFaces);
+  for (vtkIdType seed = 0; seed < numberOfFaces; ++seed)
+  {
+    if (patches.FacePatch[seed] >= 0)
+    {
+      continue;
+    }
+    const vtkIdType id = patches.NumberOfPatches++;
+    patches.FacePatch[seed] = id;
+    queue.clear();
+    queue.push_back(seed);
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const vtkIdType f = queue[head];
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType edge = host.FaceEdges[3 * f + k];
+        if (isFeature(edge))
+        {
+          continue;
+        }
+        const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
+        const vtkIdType g = faces[0] == f ? faces[1] : faces[0];
+        if (patches.FacePatch[g] < 0)
+        {
+          patches.FacePatch[g] = id;
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+  {
+    auto& rows = patches.PatchFaces;
+    rows.Offsets.assign(patches.NumberOfPatches + 1, 0);
+    for (vtkIdType p : patches.FacePatch)
+    {
+      ++rows.Offsets[p + 1];
+    }
+    std::partial_sum(rows.Offsets.begin(), rows.Offsets.end(), rows.Offsets.begin());
+    rows.Values.resize(numberOfFaces);
+    std::vector<vtkIdType> fill(rows.Offsets.begin(), rows.Offsets.end() - 1);
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    {
+      rows.Values[fill[patches.FacePatch[f]]++] = f;
+    }
+  }
+
+  // 2. Patches beside each line.
+  for (auto& line : features.Lines)
+  {
+    const vtkIdType edge = line.Edges.front();
+    const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
+    const vtkIdType count = host.EdgeFaces.GetRowSize(edge);
+    line.Patches.clear();
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      line.Patches.push_back(patches.FacePatch[faces[i]]);
+    }
+    std::sort(line.Patches.begin(), line.Patches.end());
+    line.Patches.erase(std::unique(line.Patches.begin(), line.Patches.end()), line.Patches.end());
+    line.Internal = count >= 2 && line.Patches.size() == 1;
+  }
+
+  // 3. Boundary loops, per patch.
+  patches.Loops.assign(patches.NumberOfPatches, {});
+  std::vector<char> visited(3 * static_cast<std::size_t>(numberOfFaces), 0);
+  std::string problems;
+  vtkIdType brokenLoops = 0;
+  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
+  {
+    const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
+    for (vtkIdType i = 0; i < patches.PatchFaces.GetRowSize(patch); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType startFace = faces[i];
+        if (!isFeature(host.FaceEdges[3 * startFace + k]) || visited[3 * startFace + k])
+        {
+          continue;
+        }
+        LoopWalk walk;
+        vtkIdType face = startFace;
+        int local = k;
+        vtkIdType from = host.Triangles[3 * face + local];
+        bool closed = false;
+        const std::size_t limit = 3 * static_cast<std::size_t>(numberOfFaces) + 1;
+        while (walk.Edges.size() < limit)
+        {
+          visited[3 * face + local] = 1;
+          const vtkIdType edge = host.FaceEdges[3 * face + local];
+          const vtkIdType to = host.Edges[edge][0] == from ? host.Edges[edge][1] : host.Edges[edge][0];
+          walk.Vertices.push_back(from);
+          walk.Edges.push_back(edge);
+          // Turn around `to` inside the patch until a feature edge is met.
+          vtkIdType g = face;
+          int entered = local;
+          int next = -1;
+          for (vtkIdType turns = 0; turns <= host.VertexFaces.GetRowSize(to); ++turns)
+          {
+            const int c = Corner(host, g, to);
+            const int candidate = (entered == c) ? (c + 2) % 3 : c;
+            const vtkIdType candidateEdge = host.FaceEdges[3 * g + candidate];
+            if (isFeature(candidateEdge))
+            {
+              next = candidate;
+              break;
+            }
+            const vtkIdType* across = host.EdgeFaces.GetRow(candidateEdge);
+            const vtkIdType h = across[0] == g ? across[1] : across[0];
+            entered = host.LocalEdge(h, candidateEdge);
+            g = h;
+          }
+          if (next < 0)
+          {
+            break;
+          }
+          face = g;
+          local = next;
+          from = to;
+          if (face == startFace && local == k)
+          {
+            closed = true;
+            break;
+          }
+          if (visited[3 * face + local])
+          {
+            break;
+          }
+        }
+        if (!closed)
+        {
+          ++brokenLoops;
+          continue;
+        }
+        walk.Vertices.push_back(walk.Vertices.front());
+
+        // 4. Start at a corner and cut the loop into line uses.
+        const std::size_t n = walk.Edges.size();
+        std::size_t start = n;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+          if (features.IsCorner(walk.Vertices[j]))
+          {
+            start = j;
+            break;
+          }
+        }
+        std::vector<vtkRemeshLineUse> uses;
+        bool consistent = start < n;
+        for (std::size_t j = 0; consistent && j < n;)
+        {
+          const std::size_t at = (start + j) % n;
+          const vtkIdType lineId = features.EdgeLine[walk.Edges[at]];
+          consistent = lineId >= 0;
+          if (!consistent)
+          {
+            break;
+          }
+          const vtkRemeshLine& line = features.Lines[lineId];
+          const bool forward = line.Vertices.front() == walk.Vertices[at] &&
+            line.Edges.front() == walk.Edges[at];
+          const bool reversed = !forward && line.Vertices.back() == walk.Vertices[at] &&
+            line.Edges.back() == walk.Edges[at];
+          consistent = forward || reversed;
+          uses.push_back({ lineId, reversed });
+          j += line.Edges.size();
+        }
+        if (!consistent)
+        {
+          ++brokenLoops;
+          continue;
+        }
+        patches.Loops[patch].push_back(std::move(uses));
+      }
+    }
+  }
+  if (brokenLoops > 0)
+  {
+    patches.Status = { false,
+      std::to_string(brokenLoops) + " patch boundary loop(s) could not be followed" };
+  }
+  return patches;
+}

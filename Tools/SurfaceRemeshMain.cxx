@@ -1,0 +1,470 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * surface-remesh INPUT OUTPUT [options]
+ *
+ * Reads a surface (format by extension), recovers its features and writes the
+ * result and an optional JSON report. Exit codes: 0 success, 1 error (one line
+ * naming the problem on stderr), 2 bad usage.
+ */
+#include "SurfaceRemeshIO.h"
+#include "SurfaceRemeshReport.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSurfaceFeatureRecovery.h"
+#include "vtkTimerLog.h"
+#include "vtkVersion.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+const char* const Usage = R"(usage: surface-remesh INPUT OUTPUT [options]
+
+Regrids a triangulated surface (R. Loehner, Regridding Surface Triangulations,
+J. Comput. Phys. 126, 1996). Formats by extension: read .stl (ASCII, binary)
+.obj .obj.gz .ply .vtp .vtk; write .vtp .vtk .stl .ply .obj.
+
+Feature recovery:
+  --feature-angle DEG        ridge when face normals differ by more (default 30)
+  --corner-angle DEG         corner where a line turns by more (default 45)
+  --region-array NAME        integer cell array whose borders are lines
+                             (STL solids: STLSolidLabeling)
+  --feature-edges FILE       extra feature edges: line cells on the surface
+  --no-ridges                no ridges from the feature angle
+  --merge-tolerance R        merge points closer than R x bbox diagonal (default 1e-6)
+  --no-merge                 keep the input's points as they are
+  --no-orientation-repair    keep face orientation as read
+  --features-only            write the prepared surface with its PatchId array
+  --lines FILE               write the recovered lines (.vtp or .vtk)
+
+Remeshing (the advancing-front remesher is not in this version yet):
+  --edge-length H            target edge length (absolute, > 0)
+  --relative-edge-length R   target edge length as a fraction of the diagonal
+  --recovery MODE            none | closest-point | quadratic | cubic
+
+General:
+  --threads N                threads for data-parallel passes (default: all)
+  --report FILE.json         write counts and timings
+  --quiet                    no progress bar, no warnings
+  --help, --version
+)";
+
+//------------------------------------------------------------------------------
+struct Options
+{
+  std::string Input;
+  std::string Output;
+  double FeatureAngle = 30.0;
+  double CornerAngle = 45.0;
+  std::string RegionArray;
+  std::string FeatureEdges;
+  bool Ridges = true;
+  double MergeTolerance = 1e-6;
+  bool Merge = true;
+  bool RepairOrientation = true;
+  bool FeaturesOnly = false;
+  std::string Lines;
+  double EdgeLength = 0.0;
+  double RelativeEdgeLength = 0.0;
+  std::string Recovery = "none";
+  int Threads = 0;
+  std::string Report;
+  bool Quiet = false;
+};
+
+//------------------------------------------------------------------------------
+[[noreturn]] void BadUsage(const std::string& message)
+{
+  std::cerr << "surface-remesh: " << message << "\n(see surface-remesh --help)\n";
+  std::exit(2);
+}
+
+//------------------------------------------------------------------------------
+[[noreturn]] void Fail(const std::string& message)
+{
+  std::cerr << "surface-remesh: error: " << message << "\n";
+  std::exit(1);
+}
+
+//------------------------------------------------------------------------------
+double ParseNumber(const std::string& option, const std::string& text, double low, double high)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+  {
+    BadUsage(option + " needs a number, got '" + text + "'");
+  }
+  if (value < low || value > high)
+  {
+    BadUsage(option + " " + text + " is out of range [" + std::to_string(low) + ", " +
+      std::to_string(high) + "]");
+  }
+  return value;
+}
+
+//------------------------------------------------------------------------------
+Options ParseArguments(int argc, char* argv[])
+{
+  Options options;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        BadUsage(arg + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h")
+    {
+      std::cout << Usage;
+      std::exit(0);
+    }
+    else if (arg == "--version")
+    {
+      std::cout << "surface-remesh 0.1.0 (VTK " << vtkVersion::GetVTKVersion() << ")\n";
+      std::exit(0);
+    }
+    else if (arg == "--feature-angle")
+    {
+      options.FeatureAngle = ParseNumber(arg, value(), 0.0, 180.0);
+    }
+    else if (arg == "--corner-angle")
+    {
+      options.CornerAngle = ParseNumber(arg, value(), 0.0, 180.0);
+    }
+    else if (arg == "--region-array")
+    {
+      options.RegionArray = value();
+      if (options.RegionArray.empty())
+      {
+        BadUsage("--region-array needs a non-empty name");
+      }
+    }
+    else if (arg == "--feature-edges")
+    {
+      options.FeatureEdges = value();
+    }
+    else if (arg == "--no-ridges")
+    {
+      options.Ridges = false;
+    }
+    else if (arg == "--merge-tolerance")
+    {
+      options.MergeTolerance = ParseNumber(arg, value(), 0.0, 0.01);
+    }
+    else if (arg == "--no-merge")
+    {
+      options.Merge = false;
+    }
+    else if (arg == "--no-orientation-repair")
+    {
+      options.RepairOrientation = false;
+    }
+    else if (arg == "--features-only")
+    {
+      options.FeaturesOnly = true;
+    }
+    else if (arg == "--lines")
+    {
+      options.Lines = value();
+      const std::string format = surface_remesh::FormatOf(options.Lines);
+      if (format != "vtp" && format != "vtk")
+      {
+        BadUsage("--lines writes polylines: give a .vtp or .vtk file, not '" + options.Lines + "'");
+      }
+    }
+    else if (arg == "--edge-length")
+    {
+      options.EdgeLength = ParseNumber(arg, value(), 0.0, VTK_DOUBLE_MAX);
+      if (!(options.EdgeLength > 0.0))
+      {
+        BadUsage("--edge-length must be greater than 0");
+      }
+    }
+    else if (arg == "--relative-edge-length")
+    {
+      options.RelativeEdgeLength = ParseNumber(arg, value(), 0.0, 1.0);
+      if (!(options.RelativeEdgeLength > 0.0))
+      {
+        BadUsage("--relative-edge-length must be in (0, 1]");
+      }
+    }
+    else if (arg == "--recovery")
+    {
+      options.Recovery = value();
+      if (options.Recovery != "none" && options.Recovery != "closest-point" &&
+        options.Recovery != "quadratic" && options.Recovery != "cubic")
+      {
+        BadUsage("--recovery takes none, closest-point, quadratic or cubic, not '" +
+          options.Recovery + "'");
+      }
+    }
+    else if (arg == "--threads")
+    {
+      options.Threads = static_cast<int>(ParseNumber(arg, value(), 1.0, 1024.0));
+    }
+    else if (arg == "--report")
+    {
+      options.Report = value();
+    }
+    else if (arg == "--quiet" || arg == "-q")
+    {
+      options.Quiet = true;
+    }
+    else if (arg.size() > 1 && arg[0] == '-')
+    {
+      BadUsage("unknown option '" + arg + "'");
+    }
+    else
+    {
+      positional.push_back(arg);
+    }
+  }
+  if (positional.size() != 2)
+  {
+    BadUsage(positional.size() < 2 ? "INPUT and OUTPUT are required"
+                                    : "too many arguments: '" + positional[2] + "'");
+  }
+  options.Input = positional[0];
+  options.Output = positional[1];
+  if (!surface_remesh::CanRead(surface_remesh::FormatOf(options.Input)))
+  {
+    BadUsage("'" + options.Input + "': unsupported input extension (.stl .obj .obj.gz .ply .vtp .vtk)");
+  }
+  if (!surface_remesh::CanWrite(surface_remesh::FormatOf(options.Output)))
+  {
+    BadUsage("'" + options.Output + "': unsupported output extension (.vtp .vtk .stl .ply .obj)");
+  }
+  if (options.EdgeLength > 0.0 && options.RelativeEdgeLength > 0.0)
+  {
+    BadUsage("give --edge-length or --relative-edge-length, not both");
+  }
+  return options;
+}
+
+//------------------------------------------------------------------------------
+// A progress bar on stderr, only when stderr is a terminal.
+struct ProgressBar
+{
+  std::string Label;
+  int Last = -1;
+  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* bar = static_cast<ProgressBar*>(clientData);
+    const double fraction = *static_cast<double*>(callData);
+    const int percent = static_cast<int>(100.0 * fraction);
+    if (percent == bar->Last)
+    {
+      return;
+    }
+    bar->Last = percent;
+    const int width = 30, filled = width * percent / 100;
+    std::fprintf(stderr, "\r%-10s [%s%s] %3d%%", bar->Label.c_str(),
+      std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), percent);
+    if (percent >= 100)
+    {
+      std::fprintf(stderr, "\n");
+    }
+    std::fflush(stderr);
+  }
+};
+
+//------------------------------------------------------------------------------
+double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void PrintWarnings(const Options& options)
+{
+  const auto messages = surface_remesh::TakeVTKMessages();
+  if (!options.Quiet)
+  {
+    for (const auto& warning : messages.Warnings)
+    {
+      std::cerr << "surface-remesh: warning: " << warning << "\n";
+    }
+  }
+  if (!messages.Errors.empty())
+  {
+    Fail(messages.Errors.front());
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int main(int argc, char* argv[])
+{
+  const Options options = ParseArguments(argc, argv);
+  surface_remesh::CaptureVTKMessages();
+  vtkNew<vtkTimerLog> total;
+  vtkNew<vtkTimerLog> timer;
+  total->StartTimer();
+  if (options.Threads > 0)
+  {
+    vtkSMPTools::Initialize(options.Threads);
+  }
+  if (!options.FeaturesOnly)
+  {
+    Fail("remeshing is not available in this version yet (the advancing-front remesher is "
+         "still being built); use --features-only to write the prepared surface with its "
+         "PatchId array and --lines for the recovered lines");
+  }
+
+  // Read.
+  timer->StartTimer();
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input = surface_remesh::ReadSurface(options.Input, error);
+  if (!input)
+  {
+    Fail(error);
+  }
+  vtkSmartPointer<vtkPolyData> userLines;
+  if (!options.FeatureEdges.empty())
+  {
+    userLines = surface_remesh::ReadSurface(options.FeatureEdges, error);
+    if (!userLines)
+    {
+      Fail("feature edges: " + error);
+    }
+    if (userLines->GetNumberOfLines() == 0)
+    {
+      Fail("feature edges: '" + options.FeatureEdges + "' has no line cells");
+    }
+  }
+  timer->StopTimer();
+  const double readSeconds = timer->GetElapsedTime();
+
+  // Recover features.
+  timer->StartTimer();
+  vtkNew<vtkSurfaceFeatureRecovery> recovery;
+  recovery->SetInputData(input);
+  if (userLines)
+  {
+    recovery->SetFeatureEdgesData(userLines);
+  }
+  recovery->SetFeatureAngle(options.FeatureAngle);
+  recovery->SetCornerAngle(options.CornerAngle);
+  recovery->SetDetectRidges(options.Ridges);
+  recovery->SetMergePoints(options.Merge);
+  recovery->SetRelativeMergeTolerance(options.MergeTolerance);
+  recovery->SetRepairOrientation(options.RepairOrientation);
+  if (!options.RegionArray.empty())
+  {
+    recovery->SetRegionArrayName(options.RegionArray.c_str());
+  }
+  ProgressBar bar{ "features" };
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(&ProgressBar::Callback);
+  progress->SetClientData(&bar);
+  if (!options.Quiet && isatty(2))
+  {
+    recovery->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  recovery->Update();
+  PrintWarnings(options);
+  timer->StopTimer();
+  const double filterSeconds = timer->GetElapsedTime();
+  vtkPolyData* surface = recovery->GetOutput(0);
+  vtkPolyData* lines = recovery->GetOutput(1);
+  if (surface->GetNumberOfCells() == 0)
+  {
+    Fail("'" + options.Input + "': feature recovery produced no surface");
+  }
+
+  // Write.
+  timer->StartTimer();
+  if (!surface_remesh::WriteSurface(options.Output, surface, error))
+  {
+    Fail(error);
+  }
+  if (!options.Lines.empty() && !surface_remesh::WriteSurface(options.Lines, lines, error))
+  {
+    Fail(error);
+  }
+  timer->StopTimer();
+  const double writeSeconds = timer->GetElapsedTime();
+  total->StopTimer();
+
+  if (!options.Report.empty())
+  {
+    surface_remesh::Report report;
+    auto count = [&](const char* name) { return FieldValue(surface, name); };
+    report.Set("input", "file", options.Input);
+    report.Set("input", "format", surface_remesh::FormatOf(options.Input));
+    report.Set("input", "points", count("InputPoints"));
+    report.Set("input", "cells", count("InputCells"));
+    report.Set("input", "triangles", count("InputTriangles"));
+    report.Set("input", "triangulated_polygons", count("TriangulatedPolygons"));
+    report.Set("input", "triangulated_strips", count("TriangulatedStrips"));
+    report.Set("input", "skipped_vertices", count("SkippedVertices"));
+    report.Set("input", "skipped_lines", count("SkippedLines"));
+    report.Set("input", "non_finite_points", count("NonFinitePoints"));
+    report.Set("input", "merged_points", count("MergedPoints"));
+    report.Set("input", "merge_tolerance", count("MergeTolerance"));
+    report.Set("input", "removed_faces",
+      count("DegenerateFaces") + count("DuplicateFaces") + count("NonFiniteFaces"));
+    report.Set("input", "degenerate_faces", count("DegenerateFaces"));
+    report.Set("input", "duplicate_faces", count("DuplicateFaces"));
+    report.Set("input", "non_finite_faces", count("NonFiniteFaces"));
+    report.Set("input", "components", count("Components"));
+    report.Set("input", "inconsistent_edges", count("InconsistentEdges"));
+    report.Set("input", "reoriented_faces", count("ReorientedFaces"));
+    report.Set("input", "non_orientable_edges", count("NonOrientableEdges"));
+    report.Set("features", "feature_angle", options.FeatureAngle);
+    report.Set("features", "corner_angle", options.CornerAngle);
+    report.Set("features", "ridge_edges", count("RidgeEdges"));
+    report.Set("features", "boundary_edges", count("BoundaryEdges"));
+    report.Set("features", "non_manifold_edges", count("NonManifoldEdges"));
+    report.Set("features", "region_edges", count("RegionEdges"));
+    report.Set("features", "user_edges", count("UserEdges"));
+    report.Set("features", "lines", count("NumberOfLines"));
+    report.Set("features", "closed_lines", count("ClosedLines"));
+    report.Set("features", "internal_lines", count("InternalLines"));
+    report.Set("features", "corners", count("NumberOfCorners"));
+    report.Set("features", "non_manifold_vertices", count("NonManifoldVertices"));
+    report.Set("features", "patches", count("NumberOfPatches"));
+    report.Set("features", "boundary_loops", count("BoundaryLoops"));
+    report.Set("output", "file", options.Output);
+    report.Set("output", "points", static_cast<double>(surface->GetNumberOfPoints()));
+    report.Set("output", "triangles", static_cast<double>(surface->GetNumberOfPolys()));
+    report.Set("output", "kind", "prepared surface (features only)");
+    report.Set("timings_s", "read", readSeconds);
+    report.Set("timings_s", "prepare", count("TimePrepare") + count("TimeHost"));
+    report.Set("timings_s", "features",
+      count("TimeFeatures") + count("TimePatches") + count("TimeOutput"));
+    report.Set("timings_s", "filter", filterSeconds);
+    report.Set("timings_s", "write", writeSeconds);
+    report.Set("timings_s", "total", total->GetElapsedTime());
+    report.Set("timings_s", "detail_host", count("TimeHost"));
+    report.Set("timings_s", "detail_patches", count("TimePatches"));
+    report.Set("timings_s", "detail_output", count("TimeOutput"));
+    report.Set("system", "threads",
+      static_cast<double>(vtkSMPTools::GetEstimatedNumberOfThreads()));
+    report.Set("system", "smp_backend", vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "");
+    report.Set("system", "vtk_version", vtkVersion::GetVTKVersion());
+    if (!report.Write(options.Report))
+    {
+      Fail("cannot write the report '" + options.Report + "'");
+    }
+  }
+  return 0;
+}
