@@ -41,7 +41,9 @@ if (DSR_BUILD_PARAVIEW_PLUGIN)
     RemotingCore RemotingServerManager RemotingApplication RemotingViews)
   dsr_fix_paraview_imports()
 else ()
-  find_package(VTK 9.1 REQUIRED COMPONENTS ${dsr_vtk_components} FiltersSources
+  # The tests also build shapes and transform them.
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${dsr_vtk_components}
+    CommonComputationalGeometry CommonTransforms FiltersGeneral FiltersSources
     OPTIONAL_COMPONENTS Python)
 endif ()
 

@@ -71,7 +71,7 @@ struct ClassifyEdges
           double cosine = vtkMath::Dot(n0, n1);
           // Faces wound the same way along the edge disagree in orientation:
           // compare one normal reversed, so a flip does not fake a ridge.
-          if (this->Host.RunsForward(faces[0], e) == this->Host.RunsForward(faces[1], e))
+          if (!this->Host.EdgeConsistent[e])
           {
             cosine = -cosine;
           }
@@ -88,52 +88,99 @@ struct ClassifyEdges
 
 //------------------------------------------------------------------------------
 // Number of fans of faces around `vertex`: faces joined through the edges
-// they share at that vertex (any number of faces per edge).
-int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<vtkIdType>& parent)
+// they share at that vertex (any number of faces per edge). A walk from each
+// unvisited face; `visited` and `stack` are scratch space.
+int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<char>& visited,
+  std::vector<vtkIdType>& stack)
 {
   const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
   const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
-  parent.resize(count);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](vtkIdType i) {
-    while (parent[i] != i)
-    {
-      i = parent[i] = parent[parent[i]];
-    }
-    return i;
-  };
-  int fans = static_cast<int>(count);
-  for (vtkIdType i = 0; i < count; ++i)
+  visited.assign(count, 0);
+  int fans = 0;
+  vtkIdType seen = 0;
+  for (vtkIdType seed = 0; seed < count && seen < count; ++seed)
   {
-    const vtkIdType f = faces[i];
-    for (int k = 0; k < 3; ++k)
+    if (visited[seed])
     {
-      const vtkIdType edge = host.FaceEdges[3 * f + k];
-      const auto& ends = host.Edges[edge];
-      if (ends[0] != vertex && ends[1] != vertex)
+      continue;
+    }
+    ++fans;
+    visited[seed] = 1;
+    ++seen;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const vtkIdType f = faces[stack.back()];
+      stack.pop_back();
+      const vtkIdType* t = host.Triangles.data() + 3 * f;
+      const int c = t[0] == vertex ? 0 : (t[1] == vertex ? 1 : 2);
+      for (const vtkIdType edge : { host.FaceEdges[3 * f + c], host.FaceEdges[3 * f + (c + 2) % 3] })
       {
-        continue;
-      }
-      const vtkIdType* edgeFaces = host.EdgeFaces.GetRow(edge);
-      for (vtkIdType j = 0; j < host.EdgeFaces.GetRowSize(edge); ++j)
-      {
-        if (edgeFaces[j] <= f)
+        const vtkIdType* edgeFaces = host.EdgeFaces.GetRow(edge);
+        for (vtkIdType j = 0; j < host.EdgeFaces.GetRowSize(edge); ++j)
         {
-          continue;
-        }
-        // Faces of a vertex are sorted: find the other face's slot.
-        const vtkIdType other = static_cast<vtkIdType>(
-          std::lower_bound(faces, faces + count, edgeFaces[j]) - faces);
-        const vtkIdType a = root(i), b = root(other);
-        if (a != b)
-        {
-          parent[std::max(a, b)] = std::min(a, b);
-          --fans;
+          // Faces of a vertex are sorted: find the other face's slot.
+          const vtkIdType other = static_cast<vtkIdType>(
+            std::lower_bound(faces, faces + count, edgeFaces[j]) - faces);
+          if (!visited[other])
+          {
+            visited[other] = 1;
+            ++seen;
+            stack.push_back(other);
+          }
         }
       }
     }
   }
   return fans;
+}
+
+//------------------------------------------------------------------------------
+// True if the faces around `vertex` form more than one fan. Turns around the
+// vertex through the half-edge twins (both ways from the first face) and
+// counts the faces met; only vertices on a non-manifold edge take the general
+// walk of CountFans.
+bool IsNonManifoldVertex(const vtkRemeshHostSurface& host, vtkIdType vertex,
+  std::vector<char>& visited, std::vector<vtkIdType>& stack)
+{
+  const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
+  if (count < 2)
+  {
+    return false;
+  }
+  const vtkIdType start = host.VertexFaces.GetRow(vertex)[0];
+  vtkIdType met = 1;
+  for (int direction = 0; direction < 2; ++direction)
+  {
+    vtkIdType f = start;
+    const vtkIdType* t = host.Triangles.data() + 3 * f;
+    const int c0 = t[0] == vertex ? 0 : (t[1] == vertex ? 1 : 2);
+    // Leave the start face through its edge after (0) or before (1) the vertex.
+    int leave = direction == 0 ? c0 : (c0 + 2) % 3;
+    for (vtkIdType steps = 0; steps < count; ++steps)
+    {
+      const vtkIdType twin = host.Twins[3 * f + leave];
+      if (twin == -2)
+      {
+        return CountFans(host, vertex, visited, stack) > 1;
+      }
+      if (twin < 0)
+      {
+        break; // a boundary: the other direction goes on from the start
+      }
+      f = twin / 3;
+      if (f == start)
+      {
+        return met < count; // closed fan
+      }
+      ++met;
+      const int entered = static_cast<int>(twin % 3);
+      const vtkIdType* g = host.Triangles.data() + 3 * f;
+      const int c = g[0] == vertex ? 0 : (g[1] == vertex ? 1 : 2);
+      leave = entered == c ? (c + 2) % 3 : c;
+    }
+  }
+  return met < count;
 }
 } // namespace
 
@@ -221,7 +268,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
   features.CornerReasons.assign(numberOfPoints, vtkRemeshCornerNone);
   const double cosineCornerAngle =
     std::cos(vtkMath::RadiansFromDegrees(std::min(180.0, std::max(0.0, this->CornerAngle))));
-  std::vector<vtkIdType> fanParent;
+  std::vector<char> fanVisited;
+  std::vector<vtkIdType> fanStack;
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     std::uint8_t reasons = vtkRemeshCornerNone;
@@ -253,7 +301,7 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
         reasons |= vtkRemeshCornerTurn;
       }
     }
-    if (host.VertexFaces.GetRowSize(v) > 1 && CountFans(host, v, fanParent) > 1)
+    if (IsNonManifoldVertex(host, v, fanVisited, fanStack))
     {
       reasons |= vtkRemeshCornerNonManifold;
       ++features.NumberOfNonManifoldVertices;

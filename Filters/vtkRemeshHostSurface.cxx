@@ -9,8 +9,8 @@
  *      bucket is sorted by the larger vertex, equal neighbours are one edge.
  *      Edges come out ordered by (smaller, larger) vertex, faces on an edge
  *      by face id, so the table is the same for any thread count;
- *   3. orientation repair by a breadth-first walk over manifold edges;
- *   4. unit normals and areas (data parallel).
+ *   3. unit normals and areas (data parallel);
+ *   4. orientation repair by a breadth-first walk over manifold edges.
  */
 #include "vtkRemeshHostSurface.h"
 
@@ -27,10 +27,13 @@ namespace
 struct HalfEdge
 {
   vtkIdType Larger;
-  vtkIdType Face;
+  vtkIdType Code; // 2 * (3 * face + k) + forward: runs from corner k to k + 1 of
+                  // face, forward if from the smaller to the larger vertex
+  vtkIdType Slot() const { return this->Code >> 1; }
+  bool Forward() const { return (this->Code & 1) != 0; }
   bool operator<(const HalfEdge& other) const
   {
-    return this->Larger < other.Larger || (this->Larger == other.Larger && this->Face < other.Face);
+    return this->Larger < other.Larger || (this->Larger == other.Larger && this->Code < other.Code);
   }
 };
 
@@ -63,26 +66,6 @@ struct ComputeNormals
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkRemeshHostSurface::RunsForward(vtkIdType face, vtkIdType edge) const
-{
-  const int k = this->LocalEdge(face, edge);
-  return k >= 0 && this->Triangles[3 * face + k] == this->Edges[edge][0];
-}
-
-//------------------------------------------------------------------------------
-int vtkRemeshHostSurface::LocalEdge(vtkIdType face, vtkIdType edge) const
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    if (this->FaceEdges[3 * face + k] == edge)
-    {
-      return k;
-    }
-  }
-  return -1;
-}
-
-//------------------------------------------------------------------------------
 vtkIdType vtkRemeshHostSurface::FindEdge(vtkIdType a, vtkIdType b) const
 {
   if (a < 0 || b < 0 || a >= this->GetNumberOfPoints() || b >= this->GetNumberOfPoints())
@@ -109,10 +92,19 @@ vtkIdType vtkRemeshHostSurface::FindEdge(vtkIdType a, vtkIdType b) const
 vtkRemeshHostSurface vtkRemeshHostSurface::Build(
   const vtkRemeshPreparedSurface& prepared, const Options& options)
 {
+  return Build(std::vector<double>(prepared.Points),
+    std::vector<vtkIdType>(prepared.Triangles), prepared.Bounds, options);
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
+  std::vector<vtkIdType>&& triangles, const std::array<double, 6>& bounds,
+  const Options& options)
+{
   vtkRemeshHostSurface host;
-  host.Points = prepared.Points;
-  host.Triangles = prepared.Triangles;
-  host.Bounds = prepared.Bounds;
+  host.Points = std::move(points);
+  host.Triangles = std::move(triangles);
+  host.Bounds = bounds;
   const vtkIdType numberOfPoints = host.GetNumberOfPoints();
   const vtkIdType numberOfFaces = host.GetNumberOfFaces();
 
@@ -156,11 +148,13 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
         for (int k = 0; k < 3; ++k)
         {
           const vtkIdType a = host.Triangles[3 * f + k], b = host.Triangles[3 * f + (k + 1) % 3];
-          halfEdges[fill[std::min(a, b)]++] = { std::max(a, b), f };
+          halfEdges[fill[std::min(a, b)]++] = { std::max(a, b), 2 * (3 * f + k) + (a < b ? 1 : 0) };
         }
       }
     }
     host.FaceEdges.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
+    host.Twins.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
+    host.EdgeConsistent.reserve(halfEdges.size() / 2 + 1);
     host.Edges.reserve(halfEdges.size() / 2 + 1);
     host.EdgeFaces.Offsets.reserve(halfEdges.size() / 2 + 2);
     host.EdgeFaces.Values.reserve(halfEdges.size());
@@ -176,20 +170,24 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
         for (; last != end && last->Larger == it->Larger; ++last)
         {
           // A face lists an edge once (its vertices are distinct).
-          if (host.EdgeFaces.Values.size() ==
-              static_cast<std::size_t>(host.EdgeFaces.Offsets.back()) ||
-            host.EdgeFaces.Values.back() != last->Face)
+          host.EdgeFaces.Values.push_back(last->Slot() / 3);
+          host.FaceEdges[last->Slot()] = edge;
+        }
+        const auto count = last - it;
+        if (count == 2)
+        {
+          host.Twins[it->Slot()] = (it + 1)->Slot();
+          host.Twins[(it + 1)->Slot()] = it->Slot();
+          const bool consistent = it->Forward() != (it + 1)->Forward();
+          host.EdgeConsistent.push_back(consistent ? 1 : 0);
+          host.InconsistentEdges += consistent ? 0 : 1;
+        }
+        else
+        {
+          host.EdgeConsistent.push_back(0);
+          for (auto h = it; count > 2 && h != last; ++h)
           {
-            host.EdgeFaces.Values.push_back(last->Face);
-          }
-          const vtkIdType* t = host.Triangles.data() + 3 * last->Face;
-          for (int k = 0; k < 3; ++k)
-          {
-            const vtkIdType a = t[k], b = t[(k + 1) % 3];
-            if (std::min(a, b) == v && std::max(a, b) == it->Larger)
-            {
-              host.FaceEdges[3 * last->Face + k] = edge;
-            }
+            host.Twins[h->Slot()] = -2;
           }
         }
         host.EdgeFaces.Offsets.push_back(static_cast<vtkIdType>(host.EdgeFaces.Values.size()));
@@ -198,20 +196,15 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
     }
   }
 
-  // 3. Orientation.
+  // 3. Normals and areas (data parallel; flipped below with their faces).
+  host.FaceNormals.resize(3 * static_cast<std::size_t>(numberOfFaces));
+  host.FaceAreas.resize(numberOfFaces);
+  ComputeNormals worker{ host };
+  vtkSMPTools::For(0, numberOfFaces, worker);
+
+  // 4. Orientation.
   const vtkIdType numberOfEdges = host.GetNumberOfEdges();
   host.FaceFlipped.assign(numberOfFaces, 0);
-  for (vtkIdType e = 0; e < numberOfEdges; ++e)
-  {
-    if (host.EdgeFaces.GetRowSize(e) == 2)
-    {
-      const vtkIdType* faces = host.EdgeFaces.GetRow(e);
-      if (host.RunsForward(faces[0], e) == host.RunsForward(faces[1], e))
-      {
-        ++host.InconsistentEdges;
-      }
-    }
-  }
   {
     std::vector<vtkIdType> component(numberOfFaces, -1);
     std::vector<char> flip(numberOfFaces, 0);
@@ -232,21 +225,27 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
         const vtkIdType f = queue[head];
         for (int k = 0; k < 3; ++k)
         {
-          const vtkIdType e = host.FaceEdges[3 * f + k];
-          const vtkIdType* faces = host.EdgeFaces.GetRow(e);
-          const vtkIdType count = host.EdgeFaces.GetRowSize(e);
-          for (vtkIdType i = 0; i < count; ++i)
+          const vtkIdType twin = host.Twins[3 * f + k];
+          if (twin >= 0)
           {
-            const vtkIdType g = faces[i];
+            // A manifold edge carries orientation: g must run the other way.
+            const vtkIdType g = twin / 3;
             if (component[g] < 0)
             {
               component[g] = id;
               queue.push_back(g);
-              // Manifold edges carry orientation: g must run the other way.
-              if (count == 2)
-              {
-                flip[g] = flip[f] ^ (host.RunsForward(f, e) == host.RunsForward(g, e));
-              }
+              flip[g] = flip[f] ^ (host.EdgeConsistent[host.FaceEdges[3 * f + k]] ? 0 : 1);
+            }
+            continue;
+          }
+          const vtkIdType e = host.FaceEdges[3 * f + k];
+          const vtkIdType* faces = host.EdgeFaces.GetRow(e);
+          for (vtkIdType i = 0; i < host.EdgeFaces.GetRowSize(e); ++i)
+          {
+            if (component[faces[i]] < 0)
+            {
+              component[faces[i]] = id;
+              queue.push_back(faces[i]);
             }
           }
         }
@@ -259,16 +258,7 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
       double flippedArea = 0.0, keptArea = 0.0;
       for (vtkIdType f : queue)
       {
-        const vtkIdType* t = host.Triangles.data() + 3 * f;
-        const double* a = host.GetPoint(t[0]);
-        const double* b = host.GetPoint(t[1]);
-        const double* c = host.GetPoint(t[2]);
-        const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-          u[0] * v[1] - u[1] * v[0] };
-        const double area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        (flip[f] ? flippedArea : keptArea) += area;
+        (flip[f] ? flippedArea : keptArea) += host.FaceAreas[f];
       }
       const bool invert = flippedArea > keptArea;
       for (vtkIdType f : queue)
@@ -279,28 +269,51 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(
           std::swap(t[1], t[2]);
           vtkIdType* fe = host.FaceEdges.data() + 3 * f;
           std::swap(fe[0], fe[2]);
+          for (int k = 0; k < 3; ++k)
+          {
+            host.FaceNormals[3 * f + k] = -host.FaceNormals[3 * f + k];
+          }
           host.FaceFlipped[f] = 1;
           ++host.ReorientedFaces;
         }
       }
     }
   }
-  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  // Flipping swapped corners 1 and 2 (so edges 0 and 2) of each flipped face:
+  // rebuild the twins of those faces and the consistency of their edges.
+  if (host.ReorientedFaces > 0)
   {
-    if (host.EdgeFaces.GetRowSize(e) == 2)
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
     {
-      const vtkIdType* faces = host.EdgeFaces.GetRow(e);
-      if (host.RunsForward(faces[0], e) == host.RunsForward(faces[1], e))
+      if (host.FaceFlipped[f])
       {
-        ++host.NonOrientableEdges;
+        std::swap(host.Twins[3 * f], host.Twins[3 * f + 2]);
+      }
+    }
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    {
+      for (int k = 0; k < 3 && host.FaceFlipped[f]; ++k)
+      {
+        const vtkIdType twin = host.Twins[3 * f + k];
+        if (twin >= 0)
+        {
+          const vtkIdType g = twin / 3;
+          host.Twins[3 * g + host.LocalEdge(g, host.FaceEdges[3 * f + k])] = 3 * f + k;
+        }
+      }
+    }
+    for (vtkIdType e = 0; e < numberOfEdges; ++e)
+    {
+      if (host.EdgeFaces.GetRowSize(e) == 2)
+      {
+        const vtkIdType* faces = host.EdgeFaces.GetRow(e);
+        host.EdgeConsistent[e] = host.RunsForward(faces[0], e) != host.RunsForward(faces[1], e);
       }
     }
   }
-
-  // 4. Normals and areas.
-  host.FaceNormals.resize(3 * static_cast<std::size_t>(numberOfFaces));
-  host.FaceAreas.resize(numberOfFaces);
-  ComputeNormals worker{ host };
-  vtkSMPTools::For(0, numberOfFaces, worker);
+  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  {
+    host.NonOrientableEdges += (host.EdgeFaces.GetRowSize(e) == 2 && !host.EdgeConsistent[e]);
+  }
   return host;
 }

@@ -34,6 +34,12 @@ public:
   std::vector<vtkIdType> Triangles;           ///< 3 per face, consistently oriented
   std::vector<std::array<vtkIdType, 2>> Edges; ///< (smaller, larger) vertex
   std::vector<vtkIdType> FaceEdges;           ///< 3 per face: edge k joins corners k, k+1
+  /// 3 per face: the half-edge 3g+j on the other side of half-edge 3f+k (the
+  /// edge from corner k to k+1 of face f); -1 on a boundary edge, -2 on a
+  /// non-manifold edge (then EdgeFaces lists the faces).
+  std::vector<vtkIdType> Twins;
+  /// Per edge: 1 if it has two faces that run along it in opposite directions.
+  std::vector<char> EdgeConsistent;
   vtkRemeshCompressedRows EdgeFaces;          ///< faces of each edge, ascending
   vtkRemeshCompressedRows VertexFaces;        ///< faces of each vertex, ascending
   std::vector<double> FaceNormals;            ///< 3 per face, unit (zero if degenerate)
@@ -58,6 +64,10 @@ public:
   {
     return Build(prepared, Options());
   }
+  /// Builds the host from points and triangles that it takes over (no copy).
+  static vtkRemeshHostSurface Build(std::vector<double>&& points,
+    std::vector<vtkIdType>&& triangles, const std::array<double, 6>& bounds,
+    const Options& options);
 
   vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->Points.size() / 3); }
   vtkIdType GetNumberOfFaces() const { return static_cast<vtkIdType>(this->Triangles.size() / 3); }
@@ -66,10 +76,18 @@ public:
   const double* GetFaceNormal(vtkIdType face) const { return this->FaceNormals.data() + 3 * face; }
 
   /// True if `face` runs along `edge` from its smaller to its larger vertex.
-  bool RunsForward(vtkIdType face, vtkIdType edge) const;
+  bool RunsForward(vtkIdType face, vtkIdType edge) const
+  {
+    const int k = this->LocalEdge(face, edge);
+    return k >= 0 && this->Triangles[3 * face + k] == this->Edges[edge][0];
+  }
 
   /// The corner index k (0..2) of `face` whose edge k is `edge`, or -1.
-  int LocalEdge(vtkIdType face, vtkIdType edge) const;
+  int LocalEdge(vtkIdType face, vtkIdType edge) const
+  {
+    const vtkIdType* edges = this->FaceEdges.data() + 3 * face;
+    return edges[0] == edge ? 0 : (edges[1] == edge ? 1 : (edges[2] == edge ? 2 : -1));
+  }
 
   /// The edge joining vertices a and b, or -1 if there is none.
   vtkIdType FindEdge(vtkIdType a, vtkIdType b) const;

@@ -80,8 +80,7 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
         {
           continue;
         }
-        const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
-        const vtkIdType g = faces[0] == f ? faces[1] : faces[0];
+        const vtkIdType g = host.Twins[3 * f + k] / 3; // smooth edges have two faces
         if (patches.FacePatch[g] < 0)
         {
           patches.FacePatch[g] = id;

@@ -98,7 +98,7 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StartTimer();
   vtkRemeshHostPreparation preparation;
   preparation.RelativeMergeTolerance = this->MergePoints ? this->RelativeMergeTolerance : -1.0;
-  const vtkRemeshPreparedSurface prepared = preparation.Execute(input);
+  vtkRemeshPreparedSurface prepared = preparation.Execute(input);
   const auto& counts = prepared.Counts;
   if (counts.SkippedVertices + counts.SkippedLines > 0)
   {
@@ -138,7 +138,9 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StartTimer();
   vtkRemeshHostSurface::Options hostOptions;
   hostOptions.RepairOrientation = this->RepairOrientation;
-  const vtkRemeshHostSurface host = vtkRemeshHostSurface::Build(prepared, hostOptions);
+  // The host takes over the prepared points and triangles.
+  const vtkRemeshHostSurface host = vtkRemeshHostSurface::Build(
+    std::move(prepared.Points), std::move(prepared.Triangles), prepared.Bounds, hostOptions);
   timer->StopTimer();
   times.Host = timer->GetElapsedTime();
   if (this->ReportProgress(0.55))

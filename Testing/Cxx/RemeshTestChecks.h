@@ -1,0 +1,48 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RemeshTestChecks.h
+ * @brief invariants checked on outputs, independent of the implementation.
+ */
+#ifndef RemeshTestChecks_h
+#define RemeshTestChecks_h
+
+#include "vtkCommand.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+namespace RemeshTestChecks
+{
+/// Counts ErrorEvent / WarningEvent of the objects it observes (watch a
+/// filter's executive too: it reports a failed RequestData once more).
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long event, void* data) override;
+  void Watch(vtkObject* object);
+  int Errors = 0;
+  int Warnings = 0;
+  std::string First; ///< the first message seen
+  std::string Last;
+};
+
+/// A single value of the output's field data (NumberOfPatches, ...); -1 if absent.
+double Count(vtkPolyData* data, const char* name);
+
+/// "" if `surface` (with PatchId) and `lines` (on the same points) form a
+/// valid decomposition: triangles only, every face in one patch (>= 0), no
+/// two faces of different patches share an edge that is not on a line, and
+/// every line starts and ends at a corner (point array Corner). Else the reason.
+std::string CheckDecomposition(vtkPolyData* surface, vtkPolyData* lines);
+
+/// True if every manifold edge of `surface` is used in opposite directions.
+bool IsConsistentlyOriented(vtkPolyData* surface);
+
+/// Number of edges of `surface` with exactly one face.
+vtkIdType CountBoundaryEdges(vtkPolyData* surface);
+}
+
+#endif

@@ -1,0 +1,225 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RemeshTestShapes.h"
+
+#include "vtkCellArray.h"
+#include "vtkCubeSource.h"
+#include "vtkCylinderSource.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
+#include "vtkPlaneSource.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Copy(vtkAlgorithm* source)
+{
+  source->Update();
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> Make(
+  const std::vector<double>& coordinates, const std::vector<std::vector<vtkIdType>>& faces)
+{
+  vtkNew<vtkPoints> points;
+  for (std::size_t i = 0; i < coordinates.size(); i += 3)
+  {
+    points->InsertNextPoint(coordinates[i], coordinates[i + 1], coordinates[i + 2]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& face : faces)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(face.size()), face.data());
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  result->SetPolys(polys);
+  return result;
+}
+}
+
+namespace RemeshTestShapes
+{
+vtkSmartPointer<vtkPolyData> Cube()
+{
+  vtkNew<vtkCubeSource> cube;
+  return Copy(cube);
+}
+
+vtkSmartPointer<vtkPolyData> TriangulatedCube()
+{
+  return Make({ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1 },
+    { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 }, { 0, 5, 4 }, { 1, 2, 6 },
+      { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } });
+}
+
+vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution)
+{
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetResolution(resolution);
+  cylinder->CappingOn();
+  return Copy(cylinder);
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  return Copy(sphere);
+}
+
+vtkSmartPointer<vtkPolyData> Torus()
+{
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(1.0);
+  torus->SetCrossSectionRadius(0.3);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(torus);
+  source->SetUResolution(48);
+  source->SetVResolution(16);
+  source->GenerateTextureCoordinatesOff();
+  return Copy(source);
+}
+
+vtkSmartPointer<vtkPolyData> OpenSquare(int resolution)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(resolution, resolution);
+  return Copy(plane);
+}
+
+vtkSmartPointer<vtkPolyData> ThreeFacesOnOneEdge()
+{
+  return Make({ 0, 0, 0, 0, 0, 1, 1, 0, 0.5, -0.5, 0.8, 0.5, -0.5, -0.8, 0.5 },
+    { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 } });
+}
+
+vtkSmartPointer<vtkPolyData> Fold(double angle)
+{
+  const double a = (180.0 - angle) * M_PI / 180.0;
+  // Square 1 in the plane z = 0 for x in [0, 1]; square 2 turned about the y axis.
+  return Make({ 0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, std::cos(a), 0, std::sin(a), std::cos(a), 1,
+                std::sin(a) },
+    { { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 }, { 0, 5, 4 } });
+}
+
+vtkSmartPointer<vtkPolyData> LShape()
+{
+  // L profile in z = 0 (counter-clockwise seen from +z), extruded to z = 1.
+  const double profile[6][2] = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
+  std::vector<double> coordinates;
+  for (int level = 0; level < 2; ++level)
+  {
+    for (const auto& p : profile)
+    {
+      coordinates.insert(coordinates.end(), { p[0], p[1], static_cast<double>(level) });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> faces;
+  // Bottom (facing -z) and top (facing +z), split into convex triangles.
+  faces.push_back({ 0, 3, 1 });
+  faces.push_back({ 1, 3, 2 });
+  faces.push_back({ 0, 5, 3 });
+  faces.push_back({ 3, 5, 4 });
+  faces.push_back({ 6, 7, 9 });
+  faces.push_back({ 7, 8, 9 });
+  faces.push_back({ 6, 9, 11 });
+  faces.push_back({ 9, 10, 11 });
+  for (vtkIdType i = 0; i < 6; ++i)
+  {
+    const vtkIdType j = (i + 1) % 6;
+    faces.push_back({ i, j, j + 6 });
+    faces.push_back({ i, j + 6, i + 6 });
+  }
+  return Make(coordinates, faces);
+}
+
+vtkSmartPointer<vtkPolyData> TetrahedraTouchingAtAVertex()
+{
+  return Make({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1 },
+    { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 },
+      { 4, 6, 5 } });
+}
+
+vtkSmartPointer<vtkPolyData> RotatedAndScaled(vtkPolyData* input, double scale)
+{
+  vtkNew<vtkTransform> transform;
+  transform->Scale(scale, scale, scale);
+  transform->RotateWXYZ(37.0, 1.0, 2.0, 3.0);
+  vtkNew<vtkTransformPolyDataFilter> filter;
+  filter->SetTransform(transform);
+  filter->SetInputData(input);
+  filter->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  return Copy(filter);
+}
+
+vtkSmartPointer<vtkPolyData> WithCellReversed(vtkPolyData* input, vtkIdType cell)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(input);
+  result->ReverseCell(cell);
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  auto endsWith = [&](const char* suffix) {
+    const std::string s(suffix);
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (endsWith(".stl"))
+  {
+    auto stl = vtkSmartPointer<vtkSTLReader>::New();
+    stl->SetFileName(path.c_str());
+    stl->MergingOff();
+    reader = stl;
+  }
+  else if (endsWith(".obj"))
+  {
+    auto obj = vtkSmartPointer<vtkOBJReader>::New();
+    obj->SetFileName(path.c_str());
+    reader = obj;
+  }
+  else if (endsWith(".ply"))
+  {
+    auto ply = vtkSmartPointer<vtkPLYReader>::New();
+    ply->SetFileName(path.c_str());
+    reader = ply;
+  }
+  else if (endsWith(".vtp"))
+  {
+    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    vtp->SetFileName(path.c_str());
+    reader = vtp;
+  }
+  else if (endsWith(".vtk"))
+  {
+    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
+  }
+  else
+  {
+    return nullptr;
+  }
+  return Copy(reader);
+}
+}

@@ -1,0 +1,46 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RemeshTestShapes.h
+ * @brief generated test surfaces, from VTK sources or built by hand.
+ */
+#ifndef RemeshTestShapes_h
+#define RemeshTestShapes_h
+
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+namespace RemeshTestShapes
+{
+/// Unit cube from vtkCubeSource: 6 quads on 24 points (merging gives 8).
+vtkSmartPointer<vtkPolyData> Cube();
+/// Cube of 12 triangles on 8 shared points.
+vtkSmartPointer<vtkPolyData> TriangulatedCube();
+/// Capped cylinder from vtkCylinderSource (quads, two polygon caps).
+vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution = 32);
+/// UV sphere from vtkSphereSource (triangles).
+vtkSmartPointer<vtkPolyData> Sphere(int theta = 32, int phi = 16);
+/// Torus (genus 1) from vtkParametricTorus.
+vtkSmartPointer<vtkPolyData> Torus();
+/// Open unit square from vtkPlaneSource (quads), resolution x resolution.
+vtkSmartPointer<vtkPolyData> OpenSquare(int resolution = 4);
+/// Three triangles sharing one edge (a non-manifold "book" of three pages).
+vtkSmartPointer<vtkPolyData> ThreeFacesOnOneEdge();
+/// Two unit squares (two triangles each) folded along x = 0 by `angle` degrees
+/// (0 = flat).
+vtkSmartPointer<vtkPolyData> Fold(double angle);
+/// L-shaped prism (closed, 8 side faces + 2 caps, triangulated as fans).
+vtkSmartPointer<vtkPolyData> LShape();
+/// Two tetrahedra that touch at one vertex only.
+vtkSmartPointer<vtkPolyData> TetrahedraTouchingAtAVertex();
+/// Copy of `input` rotated about (1, 2, 3) by 37 degrees and scaled by `scale`.
+vtkSmartPointer<vtkPolyData> RotatedAndScaled(vtkPolyData* input, double scale);
+/// Copy of `input` with the cell `cell` reversed.
+vtkSmartPointer<vtkPolyData> WithCellReversed(vtkPolyData* input, vtkIdType cell);
+/// Reads a surface by extension (stl, obj, ply, vtp, vtk); nullptr if unsupported.
+vtkSmartPointer<vtkPolyData> Read(const std::string& path);
+}
+
+#endif

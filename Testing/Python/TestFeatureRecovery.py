@@ -1,0 +1,53 @@
+"""The wrapped filter in an ordinary VTK pipeline (Debian's python3 and VTK)."""
+import sys
+
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkSphereSource
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+
+import discrete_surface_remesher as dsr
+
+
+def field(data, name):
+    return data.GetFieldData().GetArray(name).GetValue(0)
+
+
+def main():
+    failures = []
+
+    def check(condition, what):
+        print(("ok   " if condition else "FAIL ") + what)
+        if not condition:
+            failures.append(what)
+
+    cube = vtkCubeSource()
+    recovery = dsr.vtkSurfaceFeatureRecovery()
+    recovery.SetInputConnection(cube.GetOutputPort())
+    recovery.SetFeatureAngle(30.0)
+    recovery.Update()
+    surface = recovery.GetOutput(0)
+    lines = recovery.GetOutput(1)
+    check(field(surface, "NumberOfLines") == 12, "cube: 12 lines")
+    check(field(surface, "NumberOfCorners") == 8, "cube: 8 corners")
+    check(field(surface, "NumberOfPatches") == 6, "cube: 6 patches")
+    check(surface.GetCellData().GetArray("PatchId") is not None, "cube: PatchId array")
+    check(lines.GetNumberOfLines() == 12, "cube: 12 polylines on output 1")
+
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(40)
+    sphere.SetPhiResolution(20)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(sphere.GetOutputPort())
+    recovery.SetInputConnection(triangles.GetOutputPort())
+    recovery.Update()
+    check(field(recovery.GetOutput(), "NumberOfPatches") == 1, "sphere: one patch")
+    check(field(recovery.GetOutput(), "NumberOfLines") == 0, "sphere: no line")
+    check(recovery.GetOutput().GetNumberOfPolys() == triangles.GetOutput().GetNumberOfPolys(),
+          "sphere: every triangle kept")
+
+    passed = 9 - len(failures)
+    print(f"{passed} passed, {len(failures)} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
