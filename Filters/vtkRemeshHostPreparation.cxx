@@ -85,6 +85,23 @@ double Distance2(const double* p, const double* q)
 }
 
 //------------------------------------------------------------------------------
+// 0 if every id of the cell names a finite point, -1 if one is out of range,
+// 1 if one names a point with a NaN or infinite coordinate.
+int Usable(const vtkIdType* ids, vtkIdType n, vtkIdType numberOfPoints, const std::vector<char>& finite)
+{
+  int result = 0;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (ids[k] < 0 || ids[k] >= numberOfPoints)
+    {
+      return -1;
+    }
+    result = finite[ids[k]] ? result : 1;
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
 // Splits the polygon (ids, n > 3) into triangles appended to `out`.
 void TriangulatePolygon(const double* points, const vtkIdType* ids, vtkIdType n,
   vtkPolygon* polygon, vtkIdList* triangleIds, std::vector<vtkIdType>& out)
@@ -330,14 +347,10 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
         ++counts.DegenerateFaces;
         continue;
       }
-      bool usable = true;
-      for (vtkIdType k = 0; k < n; ++k)
+      const int usable = Usable(ids, n, numberOfInputPoints, finite);
+      if (usable != 0)
       {
-        usable = usable && ids[k] >= 0 && ids[k] < numberOfInputPoints && finite[ids[k]];
-      }
-      if (!usable)
-      {
-        ++counts.NonFiniteFaces;
+        ++(usable < 0 ? counts.InvalidFaces : counts.NonFiniteFaces);
         continue;
       }
       const std::size_t before = triangles.size();
@@ -359,14 +372,15 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
       const vtkIdType* ids;
       strips->GetCurrentCell(n, ids);
       const vtkIdType cell = stripOffset + strips->GetCurrentCellId();
-      bool usable = n >= 3;
-      for (vtkIdType k = 0; k < n; ++k)
+      if (n < 3)
       {
-        usable = usable && ids[k] >= 0 && ids[k] < numberOfInputPoints && finite[ids[k]];
+        ++counts.DegenerateFaces;
+        continue;
       }
-      if (!usable)
+      const int usable = Usable(ids, n, numberOfInputPoints, finite);
+      if (usable != 0)
       {
-        ++counts.NonFiniteFaces;
+        ++(usable < 0 ? counts.InvalidFaces : counts.NonFiniteFaces);
         continue;
       }
       ++counts.TriangulatedStrips;

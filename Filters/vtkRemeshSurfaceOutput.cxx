@@ -261,6 +261,7 @@ void vtkRemeshSurfaceOutput::WriteCounts(const vtkRemeshPreparedSurface& prepare
     { "SkippedLines", static_cast<double>(c.SkippedLines) },
     { "NonFinitePoints", static_cast<double>(c.NonFinitePoints) },
     { "NonFiniteFaces", static_cast<double>(c.NonFiniteFaces) },
+    { "InvalidFaces", static_cast<double>(c.InvalidFaces) },
     { "MergedPoints", static_cast<double>(c.MergedPoints) },
     { "DegenerateFaces", static_cast<double>(c.DegenerateFaces) },
     { "DuplicateFaces", static_cast<double>(c.DuplicateFaces) },

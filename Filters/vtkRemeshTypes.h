@@ -52,6 +52,7 @@ struct vtkRemeshPreparationCounts
   vtkIdType SkippedLines = 0;         ///< line cells put aside
   vtkIdType NonFinitePoints = 0;      ///< points with a NaN or infinite coordinate
   vtkIdType NonFiniteFaces = 0;       ///< faces dropped because they use such a point
+  vtkIdType InvalidFaces = 0;         ///< faces dropped: a point id out of range
   vtkIdType MergedPoints = 0;         ///< points merged into another within the tolerance
   vtkIdType DegenerateFaces = 0;      ///< faces dropped: repeated vertex or zero area
   vtkIdType DuplicateFaces = 0;       ///< faces dropped: same three vertices as another

@@ -106,6 +106,11 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
                     << counts.SkippedLines << " line cell(s) are put aside: only polygons and "
                     << "triangle strips are surfaces.");
   }
+  if (counts.InvalidFaces > 0)
+  {
+    vtkWarningMacro(<< counts.InvalidFaces << " face(s) refer to point ids that do not exist "
+                    << "and are dropped.");
+  }
   if (counts.NonFinitePoints > 0)
   {
     vtkWarningMacro(<< counts.NonFinitePoints << " input point(s) have NaN or infinite "

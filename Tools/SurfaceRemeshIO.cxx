@@ -7,8 +7,10 @@
 #include "vtkOBJReader.h"
 #include "vtkOBJWriter.h"
 #include "vtkObjectFactory.h"
+#include "vtkLogger.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
+#include "vtkNew.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -25,14 +27,59 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <fcntl.h>
+#include <iterator>
+#include <sstream>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace
 {
+//------------------------------------------------------------------------------
+// "ERROR: In /path/file.cxx, line 12\nvtkClass (0x1234): what" -> "what",
+// on one line, printable, at most 300 characters (readers quote file bytes).
+std::string CleanMessage(const std::string& text)
+{
+  std::string message = text;
+  const auto close = message.find("): ");
+  if (close != std::string::npos)
+  {
+    message = message.substr(close + 3);
+  }
+  std::string clean;
+  for (char c : message)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\t' || c == '\r')
+    {
+      clean += ' ';
+    }
+    else if (u >= 0x20 && u < 0x7f)
+    {
+      clean += c;
+    }
+    else if (clean.empty() || clean.back() != '?')
+    {
+      clean += '?';
+    }
+  }
+  while (!clean.empty() && std::isspace(static_cast<unsigned char>(clean.back())))
+  {
+    clean.pop_back();
+  }
+  if (clean.size() > 300)
+  {
+    clean = clean.substr(0, 297) + "...";
+  }
+  return clean;
+}
+
 //------------------------------------------------------------------------------
 // Keeps VTK's messages instead of printing them, so the tool can say one
 // clear sentence (and tests can assert on it).
@@ -48,7 +95,7 @@ public:
     {
       return;
     }
-    std::string message = Clean(text);
+    std::string message = CleanMessage(text);
     switch (this->GetCurrentMessageType())
     {
       case MESSAGE_TYPE_ERROR:
@@ -64,24 +111,6 @@ public:
   }
 
   surface_remesh::Messages Captured;
-
-private:
-  // "ERROR: In /path/file.cxx, line 12\nvtkClass (0x1234): what" -> "what"
-  static std::string Clean(const std::string& text)
-  {
-    std::string message = text;
-    const auto close = message.find("): ");
-    if (close != std::string::npos)
-    {
-      message = message.substr(close + 3);
-    }
-    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-    {
-      message.pop_back();
-    }
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    return message;
-  }
 };
 vtkStandardNewMacro(CaptureWindow);
 
@@ -167,13 +196,15 @@ std::string Gunzip(const std::string& path, const std::string& suffix, std::stri
     total += read;
   }
   int code = Z_OK;
-  const char* message = gzerror(in, &code);
-  gzclose(in);
+  const char* text = gzerror(in, &code);
+  const std::string message = text ? text : "?"; // gzclose frees the text
+  const int closed = gzclose(in);
   std::fclose(out);
-  if (read < 0 || (code != Z_OK && code != Z_STREAM_END))
+  if (read < 0 || (code != Z_OK && code != Z_STREAM_END) || closed != Z_OK)
   {
     std::remove(name.data());
-    error = std::string("corrupt or truncated gzip data (") + (message ? message : "?") + ")";
+    error = "corrupt or truncated gzip data (" +
+      (code != Z_OK ? message : std::string("bad checksum or end of data")) + ")";
     return "";
   }
   if (total == 0)
@@ -183,6 +214,146 @@ std::string Gunzip(const std::string& path, const std::string& suffix, std::stri
     return "";
   }
   return std::string(name.data());
+}
+
+//------------------------------------------------------------------------------
+bool IsNonFiniteWord(std::string word)
+{
+  word = Lower(word);
+  if (!word.empty() && (word[0] == '+' || word[0] == '-'))
+  {
+    word = word.substr(1);
+  }
+  return word == "nan" || word == "inf" || word == "infinity" || word.rfind("nan(", 0) == 0;
+}
+
+//------------------------------------------------------------------------------
+// Text formats: VTK's OBJ reader reads "nan" as 0 and the legacy reader stops
+// at it, so count the points with a NaN or infinite coordinate before reading:
+// OBJ "v" lines, the lines after a PLY header, the triples after "POINTS n".
+long CountNonFinitePoints(const std::string& path, const std::string& format)
+{
+  std::ifstream file(path, std::ios::binary);
+  long count = 0;
+  if (format == "vtk")
+  {
+    std::string word;
+    while (file >> word && word != "POINTS")
+    {
+    }
+    long n = 0;
+    std::string type;
+    if (!(file >> n >> type))
+    {
+      return 0;
+    }
+    for (long i = 0; i < n; ++i)
+    {
+      bool bad = false;
+      for (int k = 0; k < 3 && file >> word; ++k)
+      {
+        bad = bad || IsNonFiniteWord(word);
+      }
+      count += bad ? 1 : 0;
+    }
+    return count;
+  }
+  std::string line;
+  bool body = format != "ply";
+  while (std::getline(file, line))
+  {
+    if (!body)
+    {
+      body = line.rfind("end_header", 0) == 0;
+      continue;
+    }
+    if (format != "ply" && line.rfind("v ", 0) != 0 && line.rfind("v\t", 0) != 0)
+    {
+      continue;
+    }
+    std::istringstream words(line);
+    std::string word;
+    bool bad = false;
+    while (words >> word)
+    {
+      bad = bad || IsNonFiniteWord(word);
+    }
+    count += bad ? 1 : 0;
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+// Runs `read` with the process's stderr sent to a temporary file and returns
+// what was printed there (the PLY code prints its errors with fprintf).
+std::string CaptureStderr(const std::function<void()>& read)
+{
+  std::fflush(stderr);
+  char name[] = "/tmp/surface-remesh-stderr-XXXXXX";
+  const int fd = mkstemp(name);
+  if (fd < 0)
+  {
+    read();
+    return "";
+  }
+  const int saved = dup(2);
+  dup2(fd, 2);
+  read();
+  std::fflush(stderr);
+  dup2(saved, 2);
+  close(saved);
+  close(fd);
+  std::ifstream file(name);
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::remove(name);
+  return text;
+}
+
+//------------------------------------------------------------------------------
+// True if the file's header says it is text (ASCII PLY, ASCII legacy VTK).
+bool IsTextHeader(const std::string& path, const char* marker)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string head(1024, '\0');
+  file.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file.gcount()));
+  return head.find(marker) != std::string::npos;
+}
+
+//------------------------------------------------------------------------------
+// Some VTK readers crash on corrupt files (vtkPLYReader, vtkPolyDataReader on
+// garbage counts). Try the read in a child process first: if the child dies,
+// the file is reported as corrupt instead of taking the tool down.
+bool SurvivesRead(const std::function<void()>& read, const std::string& what, std::string& error)
+{
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    return true; // no sandbox available: read directly
+  }
+  if (child == 0)
+  {
+    alarm(600);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 2);
+    read();
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (WIFSIGNALED(status))
+  {
+    const int signal = WTERMSIG(status);
+    error = signal == SIGALRM
+      ? "the " + what + " reader did not finish within 600 s (corrupt file?)"
+      : "the " + what + " reader crashed on this file (signal " + std::to_string(signal) +
+        "): it is corrupt or truncated";
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -227,6 +398,8 @@ void CaptureVTKMessages()
   {
     Window = CaptureWindow::New();
     vtkOutputWindow::SetInstance(Window);
+    // VTK also logs errors to stderr through loguru: the tool says them once.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   }
 }
 
@@ -331,12 +504,53 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
     }
     reader = legacy;
   }
-  reader->Update();
+  const bool text = format == "obj" || format == "obj.gz" ||
+    (format == "ply" && IsTextHeader(file, "format ascii")) ||
+    (format == "vtk" && IsTextHeader(file, "ASCII"));
+  if (text)
+  {
+    const long nonFinite = CountNonFinitePoints(file, format == "obj.gz" ? "obj" : format);
+    if (nonFinite > 0)
+    {
+      if (!temporary.empty())
+      {
+        std::remove(temporary.c_str());
+      }
+      error = "'" + path + "': " + std::to_string(nonFinite) +
+        " point(s) with NaN or infinite coordinates; coordinates must be finite";
+      return nullptr;
+    }
+  }
+  if ((format == "ply" || format == "vtk" || format == "obj" || format == "obj.gz") &&
+    !SurvivesRead([&]() { reader->Update(); }, format, error))
+  {
+    if (!temporary.empty())
+    {
+      std::remove(temporary.c_str());
+    }
+    error = "'" + path + "': " + error;
+    return nullptr;
+  }
+  const std::string printed = CaptureStderr([&]() { reader->Update(); });
   if (!temporary.empty())
   {
     std::remove(temporary.c_str());
   }
-  const Messages messages = TakeVTKMessages();
+  Messages messages = TakeVTKMessages();
+  if (!printed.empty())
+  {
+    // Raw reader output: the end of the data before the end of the elements
+    // is an error (a truncated file), anything else a warning.
+    const std::string first = CleanMessage(printed.substr(0, printed.find('\n')));
+    if (printed.find("end of file") != std::string::npos)
+    {
+      messages.Errors.insert(messages.Errors.begin(), "truncated file (" + first + ")");
+    }
+    else
+    {
+      messages.Warnings.push_back(first);
+    }
+  }
   vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!messages.Errors.empty())
   {

@@ -109,8 +109,9 @@ double ParseNumber(const std::string& option, const std::string& text, double lo
   }
   if (value < low || value > high)
   {
-    BadUsage(option + " " + text + " is out of range [" + std::to_string(low) + ", " +
-      std::to_string(high) + "]");
+    char range[96];
+    std::snprintf(range, sizeof(range), "[%g, %g]", low, high);
+    BadUsage(option + " " + text + " is out of range " + range);
   }
   return value;
 }
@@ -420,11 +421,12 @@ int main(int argc, char* argv[])
     report.Set("input", "non_finite_points", count("NonFinitePoints"));
     report.Set("input", "merged_points", count("MergedPoints"));
     report.Set("input", "merge_tolerance", count("MergeTolerance"));
-    report.Set("input", "removed_faces",
-      count("DegenerateFaces") + count("DuplicateFaces") + count("NonFiniteFaces"));
+    report.Set("input", "removed_faces", count("DegenerateFaces") + count("DuplicateFaces") +
+        count("NonFiniteFaces") + count("InvalidFaces"));
     report.Set("input", "degenerate_faces", count("DegenerateFaces"));
     report.Set("input", "duplicate_faces", count("DuplicateFaces"));
     report.Set("input", "non_finite_faces", count("NonFiniteFaces"));
+    report.Set("input", "invalid_faces", count("InvalidFaces"));
     report.Set("input", "components", count("Components"));
     report.Set("input", "inconsistent_edges", count("InconsistentEdges"));
     report.Set("input", "reoriented_faces", count("ReorientedFaces"));
