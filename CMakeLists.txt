@@ -94,6 +94,7 @@ else ()
   endif ()
 
   add_subdirectory(Tools)
+  add_subdirectory(bench)
 
   include(CMakePackageConfigHelpers)
   configure_package_config_file(

@@ -19,7 +19,7 @@
  *      of the order of work);
  *   3. drop faces with a repeated vertex, a zero area or the vertex set of an
  *      earlier face (found per smallest vertex, so no global sort is needed);
- *   4. compact the points that faces use, in ascending input order.
+ *   4. compact the points that faces use, numbered in the order of first use.
  */
 #include "vtkRemeshHostPreparation.h"
 
@@ -50,6 +50,36 @@ struct BucketedPoint
     return this->Key < other.Key || (this->Key == other.Key && this->Id < other.Id);
   }
 };
+
+//------------------------------------------------------------------------------
+// Stable least-significant-digit radix sort on the 60-bit keys (four passes of
+// 15 bits): linear, and ties keep their (ascending id) order.
+void RadixSort(std::vector<BucketedPoint>& items)
+{
+  std::vector<BucketedPoint> buffer(items.size());
+  std::vector<std::size_t> histogram(1 << 15);
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const int shift = 15 * pass;
+    std::fill(histogram.begin(), histogram.end(), 0);
+    for (const auto& item : items)
+    {
+      ++histogram[(item.Key >> shift) & 0x7fff];
+    }
+    std::size_t sum = 0;
+    for (auto& count : histogram)
+    {
+      const std::size_t c = count;
+      count = sum;
+      sum += c;
+    }
+    for (const auto& item : items)
+    {
+      buffer[histogram[(item.Key >> shift) & 0x7fff]++] = item;
+    }
+    items.swap(buffer);
+  }
+}
 
 //------------------------------------------------------------------------------
 vtkIdType FindRoot(std::vector<vtkIdType>& parent, vtkIdType i)
@@ -170,9 +200,11 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
   // and at most 2^20 per axis (keys fit 60 bits).
   const double bucket = std::max(64.0 * tolerance, diagonal / 1048575.0);
   const double tolerance2 = tolerance * tolerance;
+  const double inverse = 1.0 / bucket;
   auto bucketIndex = [&](double x, int axis) {
+    // x >= bounds[2 * axis], so truncation is the floor.
     return static_cast<std::uint64_t>(
-      std::min(1048575.0, std::max(0.0, std::floor((x - bounds[2 * axis]) / bucket))));
+      std::min(1048575.0, std::max(0.0, (x - bounds[2 * axis]) * inverse)));
   };
   auto makeKey = [](std::uint64_t i, std::uint64_t j, std::uint64_t k) {
     return (i << 40) | (j << 20) | k;
@@ -189,7 +221,7 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
         i });
     }
   }
-  vtkSMPTools::Sort(order.begin(), order.end());
+  RadixSort(order); // ids were pushed ascending, so ties stay ascending
 
   // Pass 1: leader clustering inside each bucket.
   std::vector<vtkIdType> leaderOf(n, -1);
@@ -487,37 +519,53 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
 
   // Duplicates: bucket the kept faces by their smallest vertex, compare sets.
   {
+    auto sortedFace = [&](vtkIdType f) {
+      std::array<vtkIdType, 3> t{ { triangles[3 * f], triangles[3 * f + 1], triangles[3 * f + 2] } };
+      if (t[0] > t[1])
+      {
+        std::swap(t[0], t[1]);
+      }
+      if (t[1] > t[2])
+      {
+        std::swap(t[1], t[2]);
+      }
+      if (t[0] > t[1])
+      {
+        std::swap(t[0], t[1]);
+      }
+      return t;
+    };
     std::vector<vtkIdType> offsets(numberOfInputPoints + 1, 0);
-    std::vector<std::array<vtkIdType, 3>> sorted(numberOfTriangles);
     for (vtkIdType f = 0; f < numberOfTriangles; ++f)
     {
       if (keep[f])
       {
-        const vtkIdType* t = triangles.data() + 3 * f;
-        sorted[f] = { { t[0], t[1], t[2] } };
-        std::sort(sorted[f].begin(), sorted[f].end());
-        ++offsets[sorted[f][0] + 1];
+        ++offsets[sortedFace(f)[0] + 1];
       }
     }
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
     std::vector<vtkIdType> bucketFaces(offsets.back());
-    for (vtkIdType f = 0; f < numberOfTriangles; ++f)
     {
-      if (keep[f])
+      std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+      for (vtkIdType f = 0; f < numberOfTriangles; ++f)
       {
-        bucketFaces[fill[sorted[f][0]]++] = f;
+        if (keep[f])
+        {
+          bucketFaces[fill[sortedFace(f)[0]]++] = f;
+        }
       }
     }
     for (vtkIdType v = 0; v < numberOfInputPoints; ++v)
     {
-      for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
+      // Buckets are tiny (the faces whose smallest vertex is v).
+      for (vtkIdType i = offsets[v] + 1; i < offsets[v + 1]; ++i)
       {
         const vtkIdType f = bucketFaces[i];
+        const auto face = sortedFace(f);
         for (vtkIdType j = offsets[v]; j < i; ++j)
         {
           const vtkIdType g = bucketFaces[j];
-          if (keep[g] && sorted[g] == sorted[f])
+          if (keep[g] && sortedFace(g) == face)
           {
             keep[f] = 0;
             ++counts.DuplicateFaces;
@@ -528,27 +576,34 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
     }
   }
 
-  // 4. Compact points and faces.
+  // 4. Compact points and faces. Points are numbered in the order faces first
+  // use them: neighbouring faces then share nearby vertex ids, which keeps
+  // every later pass that walks from vertices to faces cache friendly.
   std::vector<vtkIdType> newId(numberOfInputPoints, -1);
+  vtkIdType numberOfPoints = 0;
   for (vtkIdType f = 0; f < numberOfTriangles; ++f)
   {
     if (keep[f])
     {
       for (int k = 0; k < 3; ++k)
       {
-        newId[triangles[3 * f + k]] = 0;
+        const vtkIdType id = triangles[3 * f + k];
+        if (newId[id] < 0)
+        {
+          newId[id] = numberOfPoints++;
+        }
       }
     }
   }
-  vtkIdType numberOfPoints = 0;
+  result.PointToInputPoint.resize(numberOfPoints);
+  result.Points.resize(3 * static_cast<std::size_t>(numberOfPoints));
   for (vtkIdType i = 0; i < numberOfInputPoints; ++i)
   {
-    if (newId[i] == 0)
+    if (newId[i] >= 0)
     {
-      newId[i] = numberOfPoints++;
-      result.PointToInputPoint.push_back(i);
-      result.Points.insert(result.Points.end(), inputPoints.begin() + 3 * i,
-        inputPoints.begin() + 3 * i + 3);
+      result.PointToInputPoint[newId[i]] = i;
+      std::copy(inputPoints.begin() + 3 * i, inputPoints.begin() + 3 * i + 3,
+        result.Points.begin() + 3 * newId[i]);
     }
   }
   for (vtkIdType i = 0; i < numberOfInputPoints; ++i)
@@ -558,19 +613,23 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
       ++counts.MergedPoints;
     }
   }
-  result.Triangles.reserve(triangles.size());
-  result.FaceToInputCell.reserve(static_cast<std::size_t>(numberOfTriangles));
+  // Kept faces move to the front of the work arrays, which become the result.
+  vtkIdType kept = 0;
   for (vtkIdType f = 0; f < numberOfTriangles; ++f)
   {
     if (keep[f])
     {
       for (int k = 0; k < 3; ++k)
       {
-        result.Triangles.push_back(newId[triangles[3 * f + k]]);
+        triangles[3 * kept + k] = newId[triangles[3 * f + k]];
       }
-      result.FaceToInputCell.push_back(faceToCell[f]);
+      faceToCell[kept++] = faceToCell[f];
     }
   }
+  triangles.resize(3 * static_cast<std::size_t>(kept));
+  faceToCell.resize(static_cast<std::size_t>(kept));
+  result.Triangles = std::move(triangles);
+  result.FaceToInputCell = std::move(faceToCell);
   if (result.Triangles.empty())
   {
     result.Status = { false, "no usable triangle is left: every face of the input is degenerate" };

@@ -5,8 +5,8 @@
  *
  * Passes:
  *   1. vertex -> faces rows (count, prefix sum, fill);
- *   2. edges: every half-edge is filed under its smaller vertex; each small
- *      bucket is sorted by the larger vertex, equal neighbours are one edge.
+ *   2. edges: the half-edges of the faces around each vertex that lead to a
+ *      larger vertex are sorted by that vertex; equal neighbours are one edge.
  *      Edges come out ordered by (smaller, larger) vertex, faces on an edge
  *      by face id, so the table is the same for any thread count;
  *   3. unit normals and areas (data parallel);
@@ -128,39 +128,37 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
     }
   }
 
-  // 2. Edges, filed under their smaller vertex.
+  // 2. Edges, gathered at their smaller vertex from the faces around it.
   {
-    std::vector<vtkIdType> offsets(numberOfPoints + 1, 0);
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType a = host.Triangles[3 * f + k], b = host.Triangles[3 * f + (k + 1) % 3];
-        ++offsets[std::min(a, b) + 1];
-      }
-    }
-    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    std::vector<HalfEdge> halfEdges(offsets.back());
-    {
-      std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
-      for (vtkIdType f = 0; f < numberOfFaces; ++f)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType a = host.Triangles[3 * f + k], b = host.Triangles[3 * f + (k + 1) % 3];
-          halfEdges[fill[std::min(a, b)]++] = { std::max(a, b), 2 * (3 * f + k) + (a < b ? 1 : 0) };
-        }
-      }
-    }
+    std::vector<HalfEdge> halfEdges; // those of the current vertex
     host.FaceEdges.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
     host.Twins.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
-    host.EdgeConsistent.reserve(halfEdges.size() / 2 + 1);
-    host.Edges.reserve(halfEdges.size() / 2 + 1);
-    host.EdgeFaces.Offsets.reserve(halfEdges.size() / 2 + 2);
-    host.EdgeFaces.Values.reserve(halfEdges.size());
+    const std::size_t expected = 3 * static_cast<std::size_t>(numberOfFaces) / 2 + 1;
+    host.EdgeConsistent.reserve(expected);
+    host.Edges.reserve(expected);
+    host.EdgeFaces.Offsets.reserve(expected + 1);
+    host.EdgeFaces.Values.reserve(3 * static_cast<std::size_t>(numberOfFaces));
     for (vtkIdType v = 0; v < numberOfPoints; ++v)
     {
-      auto begin = halfEdges.begin() + offsets[v], end = halfEdges.begin() + offsets[v + 1];
+      // The half-edges of the faces at v whose other end is larger than v.
+      halfEdges.clear();
+      const vtkIdType* faces = host.VertexFaces.GetRow(v);
+      for (vtkIdType i = 0; i < host.VertexFaces.GetRowSize(v); ++i)
+      {
+        const vtkIdType f = faces[i];
+        const vtkIdType* t = host.Triangles.data() + 3 * f;
+        const int c = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        const vtkIdType next = t[(c + 1) % 3], previous = t[(c + 2) % 3];
+        if (next > v)
+        {
+          halfEdges.push_back({ next, 2 * (3 * f + c) + 1 });
+        }
+        if (previous > v)
+        {
+          halfEdges.push_back({ previous, 2 * (3 * f + (c + 2) % 3) });
+        }
+      }
+      const auto begin = halfEdges.begin(), end = halfEdges.end();
       std::sort(begin, end);
       for (auto it = begin; it != end;)
       {
@@ -202,10 +200,12 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
   ComputeNormals worker{ host };
   vtkSMPTools::For(0, numberOfFaces, worker);
 
-  // 4. Orientation.
+  // 4. Orientation, only where some manifold edge is wound the same way twice.
   const vtkIdType numberOfEdges = host.GetNumberOfEdges();
   host.FaceFlipped.assign(numberOfFaces, 0);
+  if (options.RepairOrientation && host.InconsistentEdges > 0)
   {
+    vtkIdType components = 0;
     std::vector<vtkIdType> component(numberOfFaces, -1);
     std::vector<char> flip(numberOfFaces, 0);
     std::vector<vtkIdType> queue;
@@ -216,7 +216,7 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
       {
         continue;
       }
-      const vtkIdType id = host.NumberOfComponents++;
+      const vtkIdType id = components++;
       component[seed] = id;
       queue.clear();
       queue.push_back(seed);
@@ -249,10 +249,6 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
             }
           }
         }
-      }
-      if (!options.RepairOrientation)
-      {
-        continue;
       }
       // The orientation held by the larger area wins.
       double flippedArea = 0.0, keptArea = 0.0;

@@ -10,9 +10,10 @@
  * three edges of each face (edge k joins corners k and k+1) and unit face
  * normals and areas.
  *
- * Orientation: faces are made consistent across manifold edges, per
- * edge-connected component, by a breadth-first walk; the orientation held by
- * the larger area of a component wins. Edges that were inconsistent before,
+ * Orientation: where some manifold edge is wound the same way by both of its
+ * faces, faces are made consistent across manifold edges, per edge-connected
+ * component, by a breadth-first walk; the orientation held by the larger area
+ * of a component wins. Edges that were inconsistent before,
  * faces that were flipped, and edges that stay inconsistent (a non-orientable
  * component) are counted. Non-manifold edges do not carry orientation.
  *
@@ -47,7 +48,6 @@ public:
   std::vector<char> FaceFlipped;              ///< per face: reversed by orientation repair
   std::array<double, 6> Bounds{ { 0, 0, 0, 0, 0, 0 } };
 
-  vtkIdType NumberOfComponents = 0;         ///< edge-connected components
   vtkIdType InconsistentEdges = 0;          ///< manifold edges wound the same way, as read
   vtkIdType ReorientedFaces = 0;            ///< faces flipped by orientation repair
   vtkIdType NonOrientableEdges = 0;         ///< still inconsistent after repair

@@ -105,6 +105,38 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
     }
   }
 
+  // Components: patches joined across the feature edges they share.
+  {
+    std::vector<vtkIdType> parent(patches.NumberOfPatches);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](vtkIdType i) {
+      while (parent[i] != i)
+      {
+        i = parent[i] = parent[parent[i]];
+      }
+      return i;
+    };
+    patches.NumberOfComponents = patches.NumberOfPatches;
+    for (vtkIdType edge = 0; edge < host.GetNumberOfEdges(); ++edge)
+    {
+      if (!isFeature(edge))
+      {
+        continue;
+      }
+      const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
+      for (vtkIdType i = 1; i < host.EdgeFaces.GetRowSize(edge); ++i)
+      {
+        const vtkIdType a = root(patches.FacePatch[faces[0]]);
+        const vtkIdType b = root(patches.FacePatch[faces[i]]);
+        if (a != b)
+        {
+          parent[std::max(a, b)] = std::min(a, b);
+          --patches.NumberOfComponents;
+        }
+      }
+    }
+  }
+
   // 2. Patches beside each line.
   for (auto& line : features.Lines)
   {
@@ -124,17 +156,30 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
   // 3. Boundary loops, per patch.
   patches.Loops.assign(patches.NumberOfPatches, {});
   std::vector<char> visited(3 * static_cast<std::size_t>(numberOfFaces), 0);
-  std::string problems;
   vtkIdType brokenLoops = 0;
-  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
+  // Boundary half-edges (the face slots on feature edges), by patch and slot:
+  // found from the feature edges, so the cost follows the lines, not the faces.
+  std::vector<std::pair<vtkIdType, vtkIdType>> starts;
+  for (vtkIdType edge = 0; edge < host.GetNumberOfEdges(); ++edge)
   {
-    const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
-    for (vtkIdType i = 0; i < patches.PatchFaces.GetRowSize(patch); ++i)
+    if (isFeature(edge))
     {
-      for (int k = 0; k < 3; ++k)
+      const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
+      for (vtkIdType i = 0; i < host.EdgeFaces.GetRowSize(edge); ++i)
       {
-        const vtkIdType startFace = faces[i];
-        if (!isFeature(host.FaceEdges[3 * startFace + k]) || visited[3 * startFace + k])
+        starts.emplace_back(patches.FacePatch[faces[i]], 3 * faces[i] + host.LocalEdge(faces[i], edge));
+      }
+    }
+  }
+  std::sort(starts.begin(), starts.end());
+  for (const auto& start : starts)
+  {
+    {
+      {
+        const vtkIdType patch = start.first;
+        const vtkIdType startFace = start.second / 3;
+        const int k = static_cast<int>(start.second % 3);
+        if (visited[start.second])
         {
           continue;
         }

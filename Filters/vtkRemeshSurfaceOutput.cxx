@@ -269,7 +269,7 @@ void vtkRemeshSurfaceOutput::WriteCounts(const vtkRemeshPreparedSurface& prepare
     { "HostPoints", static_cast<double>(host.GetNumberOfPoints()) },
     { "HostTriangles", static_cast<double>(host.GetNumberOfFaces()) },
     { "HostEdges", static_cast<double>(host.GetNumberOfEdges()) },
-    { "Components", static_cast<double>(host.NumberOfComponents) },
+    { "Components", static_cast<double>(patches.NumberOfComponents) },
     { "InconsistentEdges", static_cast<double>(host.InconsistentEdges) },
     { "ReorientedFaces", static_cast<double>(host.ReorientedFaces) },
     { "NonOrientableEdges", static_cast<double>(host.NonOrientableEdges) },

@@ -162,6 +162,7 @@ struct vtkRemeshPatches
   vtkRemeshStatus Status;
   std::vector<vtkIdType> FacePatch;   ///< per host face
   vtkIdType NumberOfPatches = 0;
+  vtkIdType NumberOfComponents = 0;   ///< edge-connected components of the host
   vtkRemeshCompressedRows PatchFaces; ///< faces of each patch, ascending
   /// Per patch: its boundary loops, each an ordered list of line uses that
   /// keeps the patch on its left (for faces oriented counter-clockwise).

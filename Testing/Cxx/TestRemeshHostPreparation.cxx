@@ -53,7 +53,7 @@ TEST(RemeshHostPreparation, SplitsQuadsAlongTheShorterDiagonal)
     int uses = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const vtkIdType id = prepared.Triangles[3 * f + k];
+      const vtkIdType id = prepared.PointToInputPoint[prepared.Triangles[3 * f + k]];
       uses += (id == 1 || id == 3) ? 1 : 0;
     }
     EXPECT_EQ(uses, 2);

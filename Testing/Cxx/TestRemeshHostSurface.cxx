@@ -27,7 +27,6 @@ TEST(RemeshHostSurface, CubeHasEighteenEdgesOfTwoFacesEach)
     EXPECT_EQ(host.EdgeFaces.GetRowSize(e), 2);
     EXPECT_LT(host.Edges[e][0], host.Edges[e][1]);
   }
-  EXPECT_EQ(host.NumberOfComponents, 1);
   EXPECT_EQ(host.InconsistentEdges, 0);
   for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
   {
@@ -74,11 +73,4 @@ TEST(RemeshHostSurface, ThreeFacesOnOneEdge)
   ASSERT_GE(edge, 0);
   EXPECT_EQ(host.EdgeFaces.GetRowSize(edge), 3);
   EXPECT_EQ(host.FindEdge(2, 3), -1);
-}
-
-TEST(RemeshHostSurface, CountsComponents)
-{
-  // Faces that share only a vertex are not edge-connected.
-  EXPECT_EQ(Build(RemeshTestShapes::TetrahedraTouchingAtAVertex()).NumberOfComponents, 2);
-  EXPECT_EQ(Build(RemeshTestShapes::TriangulatedCube()).NumberOfComponents, 1);
 }

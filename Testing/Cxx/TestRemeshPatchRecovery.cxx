@@ -152,3 +152,13 @@ TEST(RemeshPatchRecovery, NonManifoldEdgeSeparatesThreePatches)
   }
   ExpectClosedLoops(stages);
 }
+
+TEST(RemeshPatchRecovery, CountsEdgeConnectedComponents)
+{
+  // Faces that share only a vertex are not edge-connected.
+  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::TetrahedraTouchingAtAVertex())
+              .Patches.NumberOfComponents,
+    2);
+  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::Cube()).Patches.NumberOfComponents, 1);
+  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::Sphere()).Patches.NumberOfComponents, 1);
+}
