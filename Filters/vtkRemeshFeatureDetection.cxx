@@ -55,8 +55,7 @@ struct ClassifyEdges
       else
       {
         const vtkIdType* faces = this->Host.EdgeFaces.GetRow(e);
-        if (regions &&
-          this->Options.FaceRegions[faces[0]] != this->Options.FaceRegions[faces[1]])
+        if (regions && this->Options.FaceRegions[faces[0]] != this->Options.FaceRegions[faces[1]])
         {
           kind = vtkRemeshEdgeKind::Region;
         }
@@ -90,7 +89,9 @@ struct ClassifyEdges
 // Number of fans of faces around `vertex`: faces joined through the edges
 // they share at that vertex (any number of faces per edge). A walk from each
 // unvisited face; `visited` and `stack` are scratch space.
-int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<char>& visited,
+int CountFans(const vtkRemeshHostSurface& host,
+  vtkIdType vertex,
+  std::vector<char>& visited,
   std::vector<vtkIdType>& stack)
 {
   const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
@@ -114,14 +115,15 @@ int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<ch
       stack.pop_back();
       const vtkIdType* t = host.Triangles.data() + 3 * f;
       const int c = t[0] == vertex ? 0 : (t[1] == vertex ? 1 : 2);
-      for (const vtkIdType edge : { host.FaceEdges[3 * f + c], host.FaceEdges[3 * f + (c + 2) % 3] })
+      for (const vtkIdType edge :
+        { host.FaceEdges[3 * f + c], host.FaceEdges[3 * f + (c + 2) % 3] })
       {
         const vtkIdType* edgeFaces = host.EdgeFaces.GetRow(edge);
         for (vtkIdType j = 0; j < host.EdgeFaces.GetRowSize(edge); ++j)
         {
           // Faces of a vertex are sorted: find the other face's slot.
-          const vtkIdType other = static_cast<vtkIdType>(
-            std::lower_bound(faces, faces + count, edgeFaces[j]) - faces);
+          const vtkIdType other =
+            static_cast<vtkIdType>(std::lower_bound(faces, faces + count, edgeFaces[j]) - faces);
           if (!visited[other])
           {
             visited[other] = 1;
@@ -140,8 +142,10 @@ int CountFans(const vtkRemeshHostSurface& host, vtkIdType vertex, std::vector<ch
 // vertex through the half-edge twins (both ways from the first face) and
 // counts the faces met; only vertices on a non-manifold edge take the general
 // walk of CountFans.
-bool IsNonManifoldVertex(const vtkRemeshHostSurface& host, vtkIdType vertex,
-  std::vector<char>& visited, std::vector<vtkIdType>& stack)
+bool IsNonManifoldVertex(const vtkRemeshHostSurface& host,
+  vtkIdType vertex,
+  std::vector<char>& visited,
+  std::vector<vtkIdType>& stack)
 {
   const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
   if (count < 2)
@@ -206,7 +210,9 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
     }
   }
   features.EdgeKinds.assign(numberOfEdges, vtkRemeshEdgeKind::Smooth);
-  ClassifyEdges classify{ host, *this, userMarks,
+  ClassifyEdges classify{ host,
+    *this,
+    userMarks,
     std::cos(vtkMath::RadiansFromDegrees(std::min(180.0, std::max(0.0, this->FeatureAngle)))),
     features.EdgeKinds };
   vtkSMPTools::For(0, numberOfEdges, classify);
@@ -260,9 +266,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
       }
     }
   }
-  auto otherEnd = [&](vtkIdType edge, vtkIdType vertex) {
-    return host.Edges[edge][0] == vertex ? host.Edges[edge][1] : host.Edges[edge][0];
-  };
+  auto otherEnd = [&](vtkIdType edge, vtkIdType vertex)
+  { return host.Edges[edge][0] == vertex ? host.Edges[edge][1] : host.Edges[edge][0]; };
 
   // 3. Corners.
   features.CornerReasons.assign(numberOfPoints, vtkRemeshCornerNone);
@@ -311,7 +316,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
 
   // 4. Lines.
   features.EdgeLine.assign(numberOfEdges, -1);
-  auto trace = [&](vtkIdType start, vtkIdType firstEdge) {
+  auto trace = [&](vtkIdType start, vtkIdType firstEdge)
+  {
     vtkRemeshLine line;
     line.Kind = features.EdgeKinds[firstEdge];
     line.Vertices.push_back(start);

@@ -117,7 +117,10 @@ double Distance2(const double* p, const double* q)
 //------------------------------------------------------------------------------
 // 0 if every id of the cell names a finite point, -1 if one is out of range,
 // 1 if one names a point with a NaN or infinite coordinate.
-int Usable(const vtkIdType* ids, vtkIdType n, vtkIdType numberOfPoints, const std::vector<char>& finite)
+int Usable(const vtkIdType* ids,
+  vtkIdType n,
+  vtkIdType numberOfPoints,
+  const std::vector<char>& finite)
 {
   int result = 0;
   for (vtkIdType k = 0; k < n; ++k)
@@ -133,8 +136,12 @@ int Usable(const vtkIdType* ids, vtkIdType n, vtkIdType numberOfPoints, const st
 
 //------------------------------------------------------------------------------
 // Splits the polygon (ids, n > 3) into triangles appended to `out`.
-void TriangulatePolygon(const double* points, const vtkIdType* ids, vtkIdType n,
-  vtkPolygon* polygon, vtkIdList* triangleIds, std::vector<vtkIdType>& out)
+void TriangulatePolygon(const double* points,
+  const vtkIdType* ids,
+  vtkIdType n,
+  vtkPolygon* polygon,
+  vtkIdList* triangleIds,
+  std::vector<vtkIdType>& out)
 {
   if (n == 4)
   {
@@ -173,14 +180,16 @@ void TriangulatePolygon(const double* points, const vtkIdType* ids, vtkIdType n,
 //------------------------------------------------------------------------------
 // Per point: the smallest input id of the points it merges with (itself if none).
 std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
-  const std::vector<char>& finite, const std::array<double, 6>& bounds, double tolerance)
+  const std::vector<char>& finite,
+  const std::array<double, 6>& bounds,
+  double tolerance)
 {
   const vtkIdType n = static_cast<vtkIdType>(points.size() / 3);
   std::vector<vtkIdType> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   if (n == 0 || !(diagonal > 0.0))
   {
     // All points coincide (or there are none): one cluster.
@@ -201,14 +210,14 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
   const double bucket = std::max(64.0 * tolerance, diagonal / 1048575.0);
   const double tolerance2 = tolerance * tolerance;
   const double inverse = 1.0 / bucket;
-  auto bucketIndex = [&](double x, int axis) {
+  auto bucketIndex = [&](double x, int axis)
+  {
     // x >= bounds[2 * axis], so truncation is the floor.
     return static_cast<std::uint64_t>(
       std::min(1048575.0, std::max(0.0, (x - bounds[2 * axis]) * inverse)));
   };
-  auto makeKey = [](std::uint64_t i, std::uint64_t j, std::uint64_t k) {
-    return (i << 40) | (j << 20) | k;
-  };
+  auto makeKey = [](std::uint64_t i, std::uint64_t j, std::uint64_t k)
+  { return (i << 40) | (j << 20) | k; };
 
   std::vector<BucketedPoint> order;
   order.reserve(n);
@@ -217,8 +226,8 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
     if (finite[i])
     {
       const double* p = points.data() + 3 * i;
-      order.push_back({ makeKey(bucketIndex(p[0], 0), bucketIndex(p[1], 1), bucketIndex(p[2], 2)),
-        i });
+      order.push_back(
+        { makeKey(bucketIndex(p[0], 0), bucketIndex(p[1], 1), bucketIndex(p[2], 2)), i });
     }
   }
   RadixSort(order); // ids were pushed ascending, so ties stay ascending
@@ -278,8 +287,7 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
         low[axis] = (local <= tolerance && index[axis] > 0) ? -1 : 0;
         high[axis] = (bucket - local <= tolerance && index[axis] < 1048575) ? 1 : 0;
       }
-      if (low[0] == 0 && low[1] == 0 && low[2] == 0 && high[0] == 0 && high[1] == 0 &&
-        high[2] == 0)
+      if (low[0] == 0 && low[1] == 0 && low[2] == 0 && high[0] == 0 && high[1] == 0 && high[2] == 0)
       {
         continue;
       }
@@ -294,7 +302,8 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
               continue;
             }
             const std::uint64_t key = makeKey(static_cast<std::uint64_t>(index[0] + di),
-              static_cast<std::uint64_t>(index[1] + dj), static_cast<std::uint64_t>(index[2] + dk));
+              static_cast<std::uint64_t>(index[1] + dj),
+              static_cast<std::uint64_t>(index[2] + dk));
             auto it = std::lower_bound(bucketKeys.begin(), bucketKeys.end(), key);
             if (it == bucketKeys.end() || *it != key)
             {
@@ -441,7 +450,11 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
     used[id] = 1;
   }
   auto& bounds = result.Bounds;
-  bounds = { { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+  bounds = { { VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
     -VTK_DOUBLE_MAX } };
   bool any = false;
   for (vtkIdType i = 0; i < numberOfInputPoints; ++i)
@@ -464,8 +477,8 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
     return result;
   }
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
 
   // 2. Merge points (only those faces use take part).
   std::vector<vtkIdType> representative(numberOfInputPoints);
@@ -505,8 +518,9 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
     const double* c = inputPoints.data() + 3 * t[2];
     const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
+    const double n[3] = {
+      u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+    };
     const double twiceArea2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
     const double longest2 = std::max({ Distance2(a, b), Distance2(b, c), Distance2(c, a) });
     const double tolerance = this->RelativeAreaTolerance * longest2;
@@ -519,8 +533,11 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
 
   // Duplicates: bucket the kept faces by their smallest vertex, compare sets.
   {
-    auto sortedFace = [&](vtkIdType f) {
-      std::array<vtkIdType, 3> t{ { triangles[3 * f], triangles[3 * f + 1], triangles[3 * f + 2] } };
+    auto sortedFace = [&](vtkIdType f)
+    {
+      std::array<vtkIdType, 3> t{
+        { triangles[3 * f], triangles[3 * f + 1], triangles[3 * f + 2] }
+      };
       if (t[0] > t[1])
       {
         std::swap(t[0], t[1]);
@@ -602,7 +619,8 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
     if (newId[i] >= 0)
     {
       result.PointToInputPoint[newId[i]] = i;
-      std::copy(inputPoints.begin() + 3 * i, inputPoints.begin() + 3 * i + 3,
+      std::copy(inputPoints.begin() + 3 * i,
+        inputPoints.begin() + 3 * i + 3,
         result.Points.begin() + 3 * newId[i]);
     }
   }

@@ -51,8 +51,9 @@ struct ComputeNormals
       const double* c = this->Host.GetPoint(t[2]);
       const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
       const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
+      double n[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+      };
       const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       this->Host.FaceAreas[f] = 0.5 * length;
       const double scale = length > 0.0 ? 1.0 / length : 0.0;
@@ -89,16 +90,19 @@ vtkIdType vtkRemeshHostSurface::FindEdge(vtkIdType a, vtkIdType b) const
 }
 
 //------------------------------------------------------------------------------
-vtkRemeshHostSurface vtkRemeshHostSurface::Build(
-  const vtkRemeshPreparedSurface& prepared, const Options& options)
+vtkRemeshHostSurface vtkRemeshHostSurface::Build(const vtkRemeshPreparedSurface& prepared,
+  const Options& options)
 {
   return Build(std::vector<double>(prepared.Points),
-    std::vector<vtkIdType>(prepared.Triangles), prepared.Bounds, options);
+    std::vector<vtkIdType>(prepared.Triangles),
+    prepared.Bounds,
+    options);
 }
 
 //------------------------------------------------------------------------------
 vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
-  std::vector<vtkIdType>&& triangles, const std::array<double, 6>& bounds,
+  std::vector<vtkIdType>&& triangles,
+  const std::array<double, 6>& bounds,
   const Options& options)
 {
   vtkRemeshHostSurface host;

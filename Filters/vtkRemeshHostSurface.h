@@ -31,26 +31,26 @@
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshHostSurface
 {
 public:
-  std::vector<double> Points;                 ///< 3 per vertex
-  std::vector<vtkIdType> Triangles;           ///< 3 per face, consistently oriented
+  std::vector<double> Points;                  ///< 3 per vertex
+  std::vector<vtkIdType> Triangles;            ///< 3 per face, consistently oriented
   std::vector<std::array<vtkIdType, 2>> Edges; ///< (smaller, larger) vertex
-  std::vector<vtkIdType> FaceEdges;           ///< 3 per face: edge k joins corners k, k+1
+  std::vector<vtkIdType> FaceEdges;            ///< 3 per face: edge k joins corners k, k+1
   /// 3 per face: the half-edge 3g+j on the other side of half-edge 3f+k (the
   /// edge from corner k to k+1 of face f); -1 on a boundary edge, -2 on a
   /// non-manifold edge (then EdgeFaces lists the faces).
   std::vector<vtkIdType> Twins;
   /// Per edge: 1 if it has two faces that run along it in opposite directions.
   std::vector<char> EdgeConsistent;
-  vtkRemeshCompressedRows EdgeFaces;          ///< faces of each edge, ascending
-  vtkRemeshCompressedRows VertexFaces;        ///< faces of each vertex, ascending
-  std::vector<double> FaceNormals;            ///< 3 per face, unit (zero if degenerate)
-  std::vector<double> FaceAreas;              ///< per face
-  std::vector<char> FaceFlipped;              ///< per face: reversed by orientation repair
+  vtkRemeshCompressedRows EdgeFaces;   ///< faces of each edge, ascending
+  vtkRemeshCompressedRows VertexFaces; ///< faces of each vertex, ascending
+  std::vector<double> FaceNormals;     ///< 3 per face, unit (zero if degenerate)
+  std::vector<double> FaceAreas;       ///< per face
+  std::vector<char> FaceFlipped;       ///< per face: reversed by orientation repair
   std::array<double, 6> Bounds{ { 0, 0, 0, 0, 0, 0 } };
 
-  vtkIdType InconsistentEdges = 0;          ///< manifold edges wound the same way, as read
-  vtkIdType ReorientedFaces = 0;            ///< faces flipped by orientation repair
-  vtkIdType NonOrientableEdges = 0;         ///< still inconsistent after repair
+  vtkIdType InconsistentEdges = 0;  ///< manifold edges wound the same way, as read
+  vtkIdType ReorientedFaces = 0;    ///< faces flipped by orientation repair
+  vtkIdType NonOrientableEdges = 0; ///< still inconsistent after repair
 
   /// Options of Build().
   struct Options
@@ -59,14 +59,16 @@ public:
   };
 
   /// Builds the host from a prepared surface (which must have Status.Ok).
-  static vtkRemeshHostSurface Build(const vtkRemeshPreparedSurface& prepared, const Options& options);
+  static vtkRemeshHostSurface Build(const vtkRemeshPreparedSurface& prepared,
+    const Options& options);
   static vtkRemeshHostSurface Build(const vtkRemeshPreparedSurface& prepared)
   {
     return Build(prepared, Options());
   }
   /// Builds the host from points and triangles that it takes over (no copy).
   static vtkRemeshHostSurface Build(std::vector<double>&& points,
-    std::vector<vtkIdType>&& triangles, const std::array<double, 6>& bounds,
+    std::vector<vtkIdType>&& triangles,
+    const std::array<double, 6>& bounds,
     const Options& options);
 
   vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->Points.size() / 3); }

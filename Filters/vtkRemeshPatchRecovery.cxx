@@ -47,14 +47,13 @@ int Corner(const vtkRemeshHostSurface& host, vtkIdType face, vtkIdType vertex)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
-  const vtkRemeshHostSurface& host, vtkRemeshFeatures& features) const
+vtkRemeshPatches vtkRemeshPatchRecovery::Execute(const vtkRemeshHostSurface& host,
+  vtkRemeshFeatures& features) const
 {
   vtkRemeshPatches patches;
   const vtkIdType numberOfFaces = host.GetNumberOfFaces();
-  auto isFeature = [&](vtkIdType edge) {
-    return features.EdgeKinds[edge] != vtkRemeshEdgeKind::Smooth;
-  };
+  auto isFeature = [&](vtkIdType edge)
+  { return features.EdgeKinds[edge] != vtkRemeshEdgeKind::Smooth; };
 
   // 1. Flood fill.
   patches.FacePatch.assign(numberOfFaces, -1);
@@ -109,7 +108,8 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
   {
     std::vector<vtkIdType> parent(patches.NumberOfPatches);
     std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](vtkIdType i) {
+    auto root = [&](vtkIdType i)
+    {
       while (parent[i] != i)
       {
         i = parent[i] = parent[parent[i]];
@@ -167,7 +167,8 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
       const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
       for (vtkIdType i = 0; i < host.EdgeFaces.GetRowSize(edge); ++i)
       {
-        starts.emplace_back(patches.FacePatch[faces[i]], 3 * faces[i] + host.LocalEdge(faces[i], edge));
+        starts.emplace_back(
+          patches.FacePatch[faces[i]], 3 * faces[i] + host.LocalEdge(faces[i], edge));
       }
     }
   }
@@ -193,7 +194,8 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
         {
           visited[3 * face + local] = 1;
           const vtkIdType edge = host.FaceEdges[3 * face + local];
-          const vtkIdType to = host.Edges[edge][0] == from ? host.Edges[edge][1] : host.Edges[edge][0];
+          const vtkIdType to =
+            host.Edges[edge][0] == from ? host.Edges[edge][1] : host.Edges[edge][0];
           walk.Vertices.push_back(from);
           walk.Edges.push_back(edge);
           // Turn around `to` inside the patch until a feature edge is met.
@@ -262,10 +264,10 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(
             break;
           }
           const vtkRemeshLine& line = features.Lines[lineId];
-          const bool forward = line.Vertices.front() == walk.Vertices[at] &&
-            line.Edges.front() == walk.Edges[at];
+          const bool forward =
+            line.Vertices.front() == walk.Vertices[at] && line.Edges.front() == walk.Edges[at];
           const bool reversed = !forward && line.Vertices.back() == walk.Vertices[at] &&
-            line.Edges.back() == walk.Edges[at];
+                                line.Edges.back() == walk.Edges[at];
           consistent = forward || reversed;
           uses.push_back({ lineId, reversed });
           j += line.Edges.size();

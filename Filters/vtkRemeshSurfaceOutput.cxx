@@ -20,8 +20,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -64,8 +64,11 @@ vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, vtkIdType size)
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkRemeshSurfaceOutput::RegionLabels(vtkPolyData* input, const char* name,
-  const vtkRemeshPreparedSurface& prepared, std::vector<int>& labels, std::string& message)
+bool vtkRemeshSurfaceOutput::RegionLabels(vtkPolyData* input,
+  const char* name,
+  const vtkRemeshPreparedSurface& prepared,
+  std::vector<int>& labels,
+  std::string& message)
 {
   vtkDataArray* array = input->GetCellData()->GetArray(name);
   if (!array)
@@ -76,7 +79,7 @@ bool vtkRemeshSurfaceOutput::RegionLabels(vtkPolyData* input, const char* name,
   if (array->GetNumberOfComponents() != 1)
   {
     message = std::string("the region array '") + name + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components; it needs one";
+              std::to_string(array->GetNumberOfComponents()) + " components; it needs one";
     return false;
   }
   labels.resize(prepared.FaceToInputCell.size());
@@ -88,8 +91,9 @@ bool vtkRemeshSurfaceOutput::RegionLabels(vtkPolyData* input, const char* name,
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::array<vtkIdType, 2>> vtkRemeshSurfaceOutput::MatchUserEdges(
-  vtkPolyData* lines, const vtkRemeshHostSurface& host, double tolerance)
+std::vector<std::array<vtkIdType, 2>> vtkRemeshSurfaceOutput::MatchUserEdges(vtkPolyData* lines,
+  const vtkRemeshHostSurface& host,
+  double tolerance)
 {
   std::vector<std::array<vtkIdType, 2>> pairs;
   if (!lines || !lines->GetPoints() || lines->GetNumberOfLines() == 0)
@@ -102,20 +106,20 @@ std::vector<std::array<vtkIdType, 2>> vtkRemeshSurfaceOutput::MatchUserEdges(
   locator->SetDataSet(hostPoints);
   locator->BuildLocator();
   const double* b = host.Bounds.data();
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   const double tolerance2 = std::pow(std::max(tolerance, 1e-6 * diagonal), 2);
   std::vector<vtkIdType> match(lines->GetNumberOfPoints(), -2);
-  auto matchPoint = [&](vtkIdType id) {
+  auto matchPoint = [&](vtkIdType id)
+  {
     if (match[id] == -2)
     {
       double p[3];
       lines->GetPoint(id, p);
       const vtkIdType closest = locator->FindClosestPoint(p);
       const double* q = closest >= 0 ? host.GetPoint(closest) : p;
-      const double d2 =
-        (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+      const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                        (p[2] - q[2]) * (p[2] - q[2]);
       match[id] = (closest >= 0 && d2 <= tolerance2) ? closest : -1;
     }
     return match[id];
@@ -136,8 +140,11 @@ std::vector<std::array<vtkIdType, 2>> vtkRemeshSurfaceOutput::MatchUserEdges(
 
 //------------------------------------------------------------------------------
 void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
-  const vtkRemeshPreparedSurface& prepared, const vtkRemeshHostSurface& host,
-  const vtkRemeshFeatures& features, const vtkRemeshPatches& patches, vtkPolyData* output)
+  const vtkRemeshPreparedSurface& prepared,
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  vtkPolyData* output)
 {
   const vtkIdType numberOfPoints = host.GetNumberOfPoints();
   const vtkIdType numberOfFaces = host.GetNumberOfFaces();
@@ -203,8 +210,9 @@ void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
 }
 
 //------------------------------------------------------------------------------
-void vtkRemeshSurfaceOutput::WriteLines(
-  const vtkRemeshHostSurface& host, const vtkRemeshFeatures& features, vtkPolyData* output)
+void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  vtkPolyData* output)
 {
   output->SetPoints(MakePoints(host));
   const vtkIdType numberOfLines = static_cast<vtkIdType>(features.Lines.size());
@@ -227,8 +235,8 @@ void vtkRemeshSurfaceOutput::WriteLines(
     patchB->SetValue(l, line.Patches.size() < 2 ? -1 : static_cast<int>(line.Patches[1]));
   }
   output->SetLines(cells);
-  for (vtkIntArray* array : { lineIds.Get(), kinds.Get(), closed.Get(), internal.Get(),
-         patchA.Get(), patchB.Get() })
+  for (vtkIntArray* array :
+    { lineIds.Get(), kinds.Get(), closed.Get(), internal.Get(), patchA.Get(), patchB.Get() })
   {
     output->GetCellData()->AddArray(array);
   }
@@ -237,8 +245,10 @@ void vtkRemeshSurfaceOutput::WriteLines(
 
 //------------------------------------------------------------------------------
 void vtkRemeshSurfaceOutput::WriteCounts(const vtkRemeshPreparedSurface& prepared,
-  const vtkRemeshHostSurface& host, const vtkRemeshFeatures& features,
-  const vtkRemeshPatches& patches, vtkFieldData* fieldData)
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  vtkFieldData* fieldData)
 {
   const auto& c = prepared.Counts;
   vtkIdType loops = 0, internalLines = 0, closedLines = 0;

@@ -39,27 +39,37 @@ public:
   /// Region label per prepared face from the input's cell array `name`
   /// (one component, any numeric type, rounded). False with a message if the
   /// array is missing or unusable.
-  static bool RegionLabels(vtkPolyData* input, const char* name,
-    const vtkRemeshPreparedSurface& prepared, std::vector<int>& labels, std::string& message);
+  static bool RegionLabels(vtkPolyData* input,
+    const char* name,
+    const vtkRemeshPreparedSurface& prepared,
+    std::vector<int>& labels,
+    std::string& message);
 
   /// Host vertex pairs for every segment of the line cells of `lines`; a line
   /// point farther than `tolerance` from every host vertex maps to -1.
-  static std::vector<std::array<vtkIdType, 2>> MatchUserEdges(
-    vtkPolyData* lines, const vtkRemeshHostSurface& host, double tolerance);
+  static std::vector<std::array<vtkIdType, 2>> MatchUserEdges(vtkPolyData* lines,
+    const vtkRemeshHostSurface& host,
+    double tolerance);
 
   /// The prepared surface with PatchId, InputCellId, Corner and input data.
-  static void WriteSurface(vtkPolyData* input, const vtkRemeshPreparedSurface& prepared,
-    const vtkRemeshHostSurface& host, const vtkRemeshFeatures& features,
-    const vtkRemeshPatches& patches, vtkPolyData* output);
+  static void WriteSurface(vtkPolyData* input,
+    const vtkRemeshPreparedSurface& prepared,
+    const vtkRemeshHostSurface& host,
+    const vtkRemeshFeatures& features,
+    const vtkRemeshPatches& patches,
+    vtkPolyData* output);
 
   /// The lines as polylines with LineId, LineKind, Closed, Internal, PatchA, PatchB.
-  static void WriteLines(
-    const vtkRemeshHostSurface& host, const vtkRemeshFeatures& features, vtkPolyData* output);
+  static void WriteLines(const vtkRemeshHostSurface& host,
+    const vtkRemeshFeatures& features,
+    vtkPolyData* output);
 
   /// One single-value array per count (NumberOfPatches, NumberOfCorners, ...).
   static void WriteCounts(const vtkRemeshPreparedSurface& prepared,
-    const vtkRemeshHostSurface& host, const vtkRemeshFeatures& features,
-    const vtkRemeshPatches& patches, vtkFieldData* fieldData);
+    const vtkRemeshHostSurface& host,
+    const vtkRemeshFeatures& features,
+    const vtkRemeshPatches& patches,
+    vtkFieldData* fieldData);
 
   /// One single-value array per stage time (TimePrepare, ...), in seconds.
   static void WriteTimes(const StageTimes& times, vtkFieldData* fieldData);

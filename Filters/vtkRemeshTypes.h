@@ -33,10 +33,7 @@ struct vtkRemeshCompressedRows
   std::vector<vtkIdType> Values;
 
   vtkIdType GetNumberOfRows() const { return static_cast<vtkIdType>(this->Offsets.size()) - 1; }
-  vtkIdType GetRowSize(vtkIdType row) const
-  {
-    return this->Offsets[row + 1] - this->Offsets[row];
-  }
+  vtkIdType GetRowSize(vtkIdType row) const { return this->Offsets[row + 1] - this->Offsets[row]; }
   const vtkIdType* GetRow(vtkIdType row) const { return this->Values.data() + this->Offsets[row]; }
 };
 
@@ -124,9 +121,9 @@ struct vtkRemeshLine
   std::vector<vtkIdType> Vertices; ///< host vertices; Front() and Back() are corners
   std::vector<vtkIdType> Edges;    ///< host edges, Edges[i] joins Vertices[i] and [i+1]
   vtkRemeshEdgeKind Kind = vtkRemeshEdgeKind::Ridge;
-  bool Closed = false;             ///< Front() == Back()
-  std::vector<vtkIdType> Patches;  ///< patches on its sides (sorted, unique)
-  bool Internal = false;           ///< lies inside one patch, which sees it from both sides
+  bool Closed = false;            ///< Front() == Back()
+  std::vector<vtkIdType> Patches; ///< patches on its sides (sorted, unique)
+  bool Internal = false;          ///< lies inside one patch, which sees it from both sides
 };
 
 /// Feature edges, corners and lines of a host surface.
@@ -136,7 +133,7 @@ struct vtkRemeshFeatures
   std::vector<std::uint8_t> CornerReasons;  ///< per host vertex, vtkRemeshCornerReason bits
   std::vector<vtkIdType> EdgeLine;          ///< per host edge: its line, or -1
   std::vector<vtkRemeshLine> Lines;
-  vtkIdType NumberOfFeatureEdges = 0;       ///< edges that are not smooth
+  vtkIdType NumberOfFeatureEdges = 0; ///< edges that are not smooth
   vtkIdType NumberOfRidgeEdges = 0;
   vtkIdType NumberOfBoundaryEdges = 0;
   vtkIdType NumberOfNonManifoldEdges = 0;
@@ -160,7 +157,7 @@ struct vtkRemeshLineUse
 struct vtkRemeshPatches
 {
   vtkRemeshStatus Status;
-  std::vector<vtkIdType> FacePatch;   ///< per host face
+  std::vector<vtkIdType> FacePatch; ///< per host face
   vtkIdType NumberOfPatches = 0;
   vtkIdType NumberOfComponents = 0;   ///< edge-connected components of the host
   vtkRemeshCompressedRows PatchFaces; ///< faces of each patch, ascending

@@ -81,7 +81,8 @@ bool vtkSurfaceFeatureRecovery::ReportProgress(double fraction)
 
 //------------------------------------------------------------------------------
 int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* userLines = vtkPolyData::GetData(inputVector[1]);
@@ -126,7 +127,8 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   if (this->RegionArrayName && *this->RegionArrayName)
   {
     std::string message;
-    if (!vtkRemeshSurfaceOutput::RegionLabels(input, this->RegionArrayName, prepared, faceRegions, message))
+    if (!vtkRemeshSurfaceOutput::RegionLabels(
+          input, this->RegionArrayName, prepared, faceRegions, message))
     {
       vtkErrorMacro("Cannot recover features: " << message << ".");
       return 0;
@@ -215,6 +217,6 @@ void vtkSurfaceFeatureRecovery::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergePoints: " << (this->MergePoints ? "On" : "Off") << "\n";
   os << indent << "RelativeMergeTolerance: " << this->RelativeMergeTolerance << "\n";
   os << indent << "RepairOrientation: " << (this->RepairOrientation ? "On" : "Off") << "\n";
-  os << indent << "RegionArrayName: "
-     << (this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
+     << "\n";
 }

@@ -48,7 +48,8 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkSurfaceFeatureRecovery : public vtkPolyDataAlgorithm
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkSurfaceFeatureRecovery
+  : public vtkPolyDataAlgorithm
 {
 public:
   ///@{
@@ -134,7 +135,8 @@ protected:
   ~vtkSurfaceFeatureRecovery() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
 private:

@@ -4,13 +4,13 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkOBJWriter.h"
 #include "vtkObjectFactory.h"
-#include "vtkLogger.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
-#include "vtkNew.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -26,15 +26,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <functional>
-#include <memory>
-#include <fcntl.h>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -119,7 +119,9 @@ CaptureWindow* Window = nullptr;
 //------------------------------------------------------------------------------
 std::string Lower(std::string text)
 {
-  std::transform(text.begin(), text.end(), text.begin(),
+  std::transform(text.begin(),
+    text.end(),
+    text.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
@@ -128,7 +130,7 @@ std::string Lower(std::string text)
 bool EndsWith(const std::string& text, const std::string& suffix)
 {
   return text.size() >= suffix.size() &&
-    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 //------------------------------------------------------------------------------
@@ -141,7 +143,8 @@ bool CheckStl(const std::string& path, long size, std::string& error)
   file.read(head, sizeof(head));
   const std::streamsize got = file.gcount();
   const std::string text(head, static_cast<std::size_t>(got));
-  const bool ascii = Lower(text.substr(0, 5)) == "solid" &&
+  const bool ascii =
+    Lower(text.substr(0, 5)) == "solid" &&
     (text.find("facet") != std::string::npos || text.find("endsolid") != std::string::npos);
   if (ascii)
   {
@@ -150,7 +153,7 @@ bool CheckStl(const std::string& path, long size, std::string& error)
   if (size < 84)
   {
     error = "not a valid STL file: " + std::to_string(size) +
-      " bytes is shorter than a binary STL header (84 bytes) and it is not ASCII STL";
+            " bytes is shorter than a binary STL header (84 bytes) and it is not ASCII STL";
     return false;
   }
   std::uint32_t count = 0;
@@ -158,9 +161,9 @@ bool CheckStl(const std::string& path, long size, std::string& error)
   const long expected = 84 + 50L * static_cast<long>(count);
   if (size < expected)
   {
-    error = "truncated binary STL: the header announces " + std::to_string(count) +
-      " triangles (" + std::to_string(expected) + " bytes) but the file has " +
-      std::to_string(size) + " bytes";
+    error = "truncated binary STL: the header announces " + std::to_string(count) + " triangles (" +
+            std::to_string(expected) + " bytes) but the file has " + std::to_string(size) +
+            " bytes";
     return false;
   }
   return true;
@@ -204,7 +207,7 @@ std::string Gunzip(const std::string& path, const std::string& suffix, std::stri
   {
     std::remove(name.data());
     error = "corrupt or truncated gzip data (" +
-      (code != Z_OK ? message : std::string("bad checksum or end of data")) + ")";
+            (code != Z_OK ? message : std::string("bad checksum or end of data")) + ")";
     return "";
   }
   if (total == 0)
@@ -348,9 +351,9 @@ bool SurvivesRead(const std::function<void()>& read, const std::string& what, st
   {
     const int signal = WTERMSIG(status);
     error = signal == SIGALRM
-      ? "the " + what + " reader did not finish within 600 s (corrupt file?)"
-      : "the " + what + " reader crashed on this file (signal " + std::to_string(signal) +
-        "): it is corrupt or truncated";
+              ? "the " + what + " reader did not finish within 600 s (corrupt file?)"
+              : "the " + what + " reader crashed on this file (signal " + std::to_string(signal) +
+                  "): it is corrupt or truncated";
     return false;
   }
   return true;
@@ -451,7 +454,7 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
     }
     auto stl = vtkSmartPointer<vtkSTLReader>::New();
     stl->SetFileName(file.c_str());
-    stl->MergingOff(); // the filter merges (and counts what it merged)
+    stl->MergingOff();   // the filter merges (and counts what it merged)
     stl->ScalarTagsOn(); // ASCII solids -> STLSolidLabeling, usable as region array
     reader = stl;
   }
@@ -475,7 +478,8 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
   {
     if (!vtkPLYReader::CanReadFile(path.c_str()))
     {
-      error = "'" + path + "': not a valid PLY file (no 'ply' header with vertex and face elements)";
+      error =
+        "'" + path + "': not a valid PLY file (no 'ply' header with vertex and face elements)";
       return nullptr;
     }
     auto ply = vtkSmartPointer<vtkPLYReader>::New();
@@ -505,8 +509,8 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
     reader = legacy;
   }
   const bool text = format == "obj" || format == "obj.gz" ||
-    (format == "ply" && IsTextHeader(file, "format ascii")) ||
-    (format == "vtk" && IsTextHeader(file, "ASCII"));
+                    (format == "ply" && IsTextHeader(file, "format ascii")) ||
+                    (format == "vtk" && IsTextHeader(file, "ASCII"));
   if (text)
   {
     const long nonFinite = CountNonFinitePoints(file, format == "obj.gz" ? "obj" : format);
@@ -517,12 +521,12 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
         std::remove(temporary.c_str());
       }
       error = "'" + path + "': " + std::to_string(nonFinite) +
-        " point(s) with NaN or infinite coordinates; coordinates must be finite";
+              " point(s) with NaN or infinite coordinates; coordinates must be finite";
       return nullptr;
     }
   }
   if ((format == "ply" || format == "vtk" || format == "obj" || format == "obj.gz") &&
-    !SurvivesRead([&]() { reader->Update(); }, format, error))
+      !SurvivesRead([&]() { reader->Update(); }, format, error))
   {
     if (!temporary.empty())
     {
@@ -560,13 +564,14 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
   if (!output || output->GetNumberOfPoints() == 0)
   {
     error = "'" + path + "': no points could be read (empty, truncated or not a valid " + format +
-      " file" + (messages.Warnings.empty() ? "" : ": " + FirstOr(messages.Warnings, "")) + ")";
+            " file" + (messages.Warnings.empty() ? "" : ": " + FirstOr(messages.Warnings, "")) +
+            ")";
     return nullptr;
   }
   if (output->GetNumberOfCells() == 0)
   {
     error = "'" + path + "': " + std::to_string(output->GetNumberOfPoints()) +
-      " points but no cells were read (truncated, or a point cloud without faces)";
+            " points but no cells were read (truncated, or a point cloud without faces)";
     return nullptr;
   }
   auto result = vtkSmartPointer<vtkPolyData>::New();

@@ -124,7 +124,8 @@ Options ParseArguments(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
+    auto value = [&]() -> std::string
+    {
       if (i + 1 >= argc)
       {
         BadUsage(arg + " needs a value");
@@ -210,10 +211,10 @@ Options ParseArguments(int argc, char* argv[])
     {
       options.Recovery = value();
       if (options.Recovery != "none" && options.Recovery != "closest-point" &&
-        options.Recovery != "quadratic" && options.Recovery != "cubic")
+          options.Recovery != "quadratic" && options.Recovery != "cubic")
       {
         BadUsage("--recovery takes none, closest-point, quadratic or cubic, not '" +
-          options.Recovery + "'");
+                 options.Recovery + "'");
       }
     }
     else if (arg == "--threads")
@@ -240,13 +241,14 @@ Options ParseArguments(int argc, char* argv[])
   if (positional.size() != 2)
   {
     BadUsage(positional.size() < 2 ? "INPUT and OUTPUT are required"
-                                    : "too many arguments: '" + positional[2] + "'");
+                                   : "too many arguments: '" + positional[2] + "'");
   }
   options.Input = positional[0];
   options.Output = positional[1];
   if (!surface_remesh::CanRead(surface_remesh::FormatOf(options.Input)))
   {
-    BadUsage("'" + options.Input + "': unsupported input extension (.stl .obj .obj.gz .ply .vtp .vtk)");
+    BadUsage(
+      "'" + options.Input + "': unsupported input extension (.stl .obj .obj.gz .ply .vtp .vtk)");
   }
   if (!surface_remesh::CanWrite(surface_remesh::FormatOf(options.Output)))
   {
@@ -276,8 +278,12 @@ struct ProgressBar
     }
     bar->Last = percent;
     const int width = 30, filled = width * percent / 100;
-    std::fprintf(stderr, "\r%-10s [%s%s] %3d%%", bar->Label.c_str(),
-      std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), percent);
+    std::fprintf(stderr,
+      "\r%-10s [%s%s] %3d%%",
+      bar->Label.c_str(),
+      std::string(filled, '#').c_str(),
+      std::string(width - filled, ' ').c_str(),
+      percent);
     if (percent >= 100)
     {
       std::fprintf(stderr, "\n");
@@ -421,8 +427,10 @@ int main(int argc, char* argv[])
     report.Set("input", "non_finite_points", count("NonFinitePoints"));
     report.Set("input", "merged_points", count("MergedPoints"));
     report.Set("input", "merge_tolerance", count("MergeTolerance"));
-    report.Set("input", "removed_faces", count("DegenerateFaces") + count("DuplicateFaces") +
-        count("NonFiniteFaces") + count("InvalidFaces"));
+    report.Set("input",
+      "removed_faces",
+      count("DegenerateFaces") + count("DuplicateFaces") + count("NonFiniteFaces") +
+        count("InvalidFaces"));
     report.Set("input", "degenerate_faces", count("DegenerateFaces"));
     report.Set("input", "duplicate_faces", count("DuplicateFaces"));
     report.Set("input", "non_finite_faces", count("NonFiniteFaces"));
@@ -451,16 +459,16 @@ int main(int argc, char* argv[])
     report.Set("output", "kind", "prepared surface (features only)");
     report.Set("timings_s", "read", readSeconds);
     report.Set("timings_s", "prepare", count("TimePrepare") + count("TimeHost"));
-    report.Set("timings_s", "features",
-      count("TimeFeatures") + count("TimePatches") + count("TimeOutput"));
+    report.Set(
+      "timings_s", "features", count("TimeFeatures") + count("TimePatches") + count("TimeOutput"));
     report.Set("timings_s", "filter", filterSeconds);
     report.Set("timings_s", "write", writeSeconds);
     report.Set("timings_s", "total", total->GetElapsedTime());
     report.Set("timings_s", "detail_host", count("TimeHost"));
     report.Set("timings_s", "detail_patches", count("TimePatches"));
     report.Set("timings_s", "detail_output", count("TimeOutput"));
-    report.Set("system", "threads",
-      static_cast<double>(vtkSMPTools::GetEstimatedNumberOfThreads()));
+    report.Set(
+      "system", "threads", static_cast<double>(vtkSMPTools::GetEstimatedNumberOfThreads()));
     report.Set("system", "smp_backend", vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "");
     report.Set("system", "vtk_version", vtkVersion::GetVTKVersion());
     if (!report.Write(options.Report))

@@ -49,10 +49,11 @@ double Best(int repeat, const std::function<void()>& work)
 
 vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 {
-  auto endsWith = [&](const char* s) {
+  auto endsWith = [&](const char* s)
+  {
     const std::string suffix(s);
     return path.size() >= suffix.size() &&
-      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   vtkSmartPointer<vtkAlgorithm> reader;
   if (endsWith(".vtp"))
@@ -128,34 +129,42 @@ int main(int argc, char* argv[])
   vtkRemeshPreparedSurface prepared;
   vtkRemeshHostSurface host;
   vtkRemeshFeatures features;
-  const double prepare = Best(repeat, [&]() { prepared = vtkRemeshHostPreparation().Execute(input); });
+  const double prepare =
+    Best(repeat, [&]() { prepared = vtkRemeshHostPreparation().Execute(input); });
   const double build = Best(repeat, [&]() { host = vtkRemeshHostSurface::Build(prepared); });
-  const double detect = Best(repeat, [&]() { features = vtkRemeshFeatureDetection().Execute(host); });
-  const double patches = Best(repeat, [&]() {
-    vtkRemeshFeatures copy = features;
-    vtkRemeshPatchRecovery().Execute(host, copy);
-  });
+  const double detect =
+    Best(repeat, [&]() { features = vtkRemeshFeatureDetection().Execute(host); });
+  const double patches = Best(repeat,
+    [&]()
+    {
+      vtkRemeshFeatures copy = features;
+      vtkRemeshPatchRecovery().Execute(host, copy);
+    });
   vtkNew<vtkSurfaceFeatureRecovery> filter;
   filter->SetInputData(input);
-  const double total = Best(repeat, [&]() {
-    filter->Modified();
-    filter->Update();
-  });
+  const double total = Best(repeat,
+    [&]()
+    {
+      filter->Modified();
+      filter->Update();
+    });
   std::printf("file                 %s\n", argv[1]);
   std::printf("input triangles      %.0f (after splitting polygons)\n", triangles);
-  std::printf("threads              %d (%s)\n", vtkSMPTools::GetEstimatedNumberOfThreads(),
+  std::printf("threads              %d (%s)\n",
+    vtkSMPTools::GetEstimatedNumberOfThreads(),
     vtkSMPTools::GetBackend());
   std::printf("prepare              %8.3f s\n", prepare);
   std::printf("host surface         %8.3f s\n", build);
   std::printf("feature detection    %8.3f s\n", detect);
   std::printf("patch recovery       %8.3f s\n", patches);
   std::printf("filter, all stages   %8.3f s  (with outputs)\n", total);
-  for (const char* name : { "TimePrepare", "TimeHost", "TimeFeatures", "TimePatches", "TimeOutput" })
+  for (const char* name :
+    { "TimePrepare", "TimeHost", "TimeFeatures", "TimePatches", "TimeOutput" })
   {
     vtkDataArray* time = filter->GetOutput()->GetFieldData()->GetArray(name);
     std::printf("  filter %-13s %8.3f s  (last run)\n", name + 4, time ? time->GetTuple1(0) : -1.0);
   }
-  std::printf("triangles per second %8.2f M/s  (target 2 M/s on one core)\n",
-    triangles / total * 1e-6);
+  std::printf(
+    "triangles per second %8.2f M/s  (target 2 M/s on one core)\n", triangles / total * 1e-6);
   return 0;
 }

@@ -134,9 +134,9 @@ std::string CheckDecomposition(vtkPolyData* surface, vtkPolyData* lines)
     if ((mixed || faces.size() != 2) && lineEdges.count(entry.first) == 0)
     {
       return "edge (" + std::to_string(entry.first.first) + ", " +
-        std::to_string(entry.first.second) + ") " +
-        (mixed ? "separates two patches" : "is a boundary or non-manifold edge") +
-        " but lies on no line";
+             std::to_string(entry.first.second) + ") " +
+             (mixed ? "separates two patches" : "is a boundary or non-manifold edge") +
+             " but lies on no line";
     }
   }
   return "";

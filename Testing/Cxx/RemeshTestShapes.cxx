@@ -34,8 +34,8 @@ vtkSmartPointer<vtkPolyData> Copy(vtkAlgorithm* source)
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> Make(
-  const std::vector<double>& coordinates, const std::vector<std::vector<vtkIdType>>& faces)
+vtkSmartPointer<vtkPolyData> Make(const std::vector<double>& coordinates,
+  const std::vector<std::vector<vtkIdType>>& faces)
 {
   vtkNew<vtkPoints> points;
   for (std::size_t i = 0; i < coordinates.size(); i += 3)
@@ -65,8 +65,18 @@ vtkSmartPointer<vtkPolyData> Cube()
 vtkSmartPointer<vtkPolyData> TriangulatedCube()
 {
   return Make({ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1 },
-    { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 }, { 0, 5, 4 }, { 1, 2, 6 },
-      { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } });
+    { { 0, 2, 1 },
+      { 0, 3, 2 },
+      { 4, 5, 6 },
+      { 4, 6, 7 },
+      { 0, 1, 5 },
+      { 0, 5, 4 },
+      { 1, 2, 6 },
+      { 1, 6, 5 },
+      { 2, 3, 7 },
+      { 2, 7, 6 },
+      { 3, 0, 4 },
+      { 3, 4, 7 } });
 }
 
 vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution)
@@ -115,7 +125,23 @@ vtkSmartPointer<vtkPolyData> Fold(double angle)
 {
   const double a = (180.0 - angle) * M_PI / 180.0;
   // Square 1 in the plane z = 0 for x in [0, 1]; square 2 turned about the y axis.
-  return Make({ 0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, std::cos(a), 0, std::sin(a), std::cos(a), 1,
+  return Make({ 0,
+                0,
+                0,
+                0,
+                1,
+                0,
+                1,
+                0,
+                0,
+                1,
+                1,
+                0,
+                std::cos(a),
+                0,
+                std::sin(a),
+                std::cos(a),
+                1,
                 std::sin(a) },
     { { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 }, { 0, 5, 4 } });
 }
@@ -154,7 +180,13 @@ vtkSmartPointer<vtkPolyData> LShape()
 vtkSmartPointer<vtkPolyData> TetrahedraTouchingAtAVertex()
 {
   return Make({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1 },
-    { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 },
+    { { 0, 2, 1 },
+      { 0, 1, 3 },
+      { 0, 3, 2 },
+      { 1, 2, 3 },
+      { 0, 4, 5 },
+      { 0, 6, 4 },
+      { 0, 5, 6 },
       { 4, 6, 5 } });
 }
 
@@ -180,7 +212,8 @@ vtkSmartPointer<vtkPolyData> WithCellReversed(vtkPolyData* input, vtkIdType cell
 
 vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 {
-  auto endsWith = [&](const char* suffix) {
+  auto endsWith = [&](const char* suffix)
+  {
     const std::string s(suffix);
     return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
   };

@@ -32,16 +32,13 @@ TEST(RemeshFeatureDetection, FeatureAngleDecidesARidge)
 {
   vtkRemeshFeatureDetection detection;
   detection.FeatureAngle = 30.0;
-  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::Fold(40.0), detection)
-              .Features.NumberOfRidgeEdges,
-    1);
-  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::Fold(20.0), detection)
-              .Features.NumberOfRidgeEdges,
-    0);
+  EXPECT_EQ(
+    RemeshTestStages::Run(RemeshTestShapes::Fold(40.0), detection).Features.NumberOfRidgeEdges, 1);
+  EXPECT_EQ(
+    RemeshTestStages::Run(RemeshTestShapes::Fold(20.0), detection).Features.NumberOfRidgeEdges, 0);
   detection.FeatureAngle = 50.0;
-  EXPECT_EQ(RemeshTestStages::Run(RemeshTestShapes::Fold(40.0), detection)
-              .Features.NumberOfRidgeEdges,
-    0);
+  EXPECT_EQ(
+    RemeshTestStages::Run(RemeshTestShapes::Fold(40.0), detection).Features.NumberOfRidgeEdges, 0);
 }
 
 TEST(RemeshFeatureDetection, AFlippedNeighbourDoesNotFakeARidge)
@@ -89,8 +86,8 @@ TEST(RemeshFeatureDetection, RegionLabelsMakeLines)
   for (vtkIdType f = 0; f < plain.Host.GetNumberOfFaces(); ++f)
   {
     const vtkIdType* t = plain.Host.Triangles.data() + 3 * f;
-    const double x = (plain.Host.GetPoint(t[0])[0] + plain.Host.GetPoint(t[1])[0] +
-                       plain.Host.GetPoint(t[2])[0]) /
+    const double x =
+      (plain.Host.GetPoint(t[0])[0] + plain.Host.GetPoint(t[1])[0] + plain.Host.GetPoint(t[2])[0]) /
       3.0;
     detection.FaceRegions.push_back(x < 0.0 ? 1 : 2);
   }

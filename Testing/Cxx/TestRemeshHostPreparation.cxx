@@ -63,8 +63,8 @@ TEST(RemeshHostPreparation, SplitsQuadsAlongTheShorterDiagonal)
 TEST(RemeshHostPreparation, DropsDegenerateAndDuplicateFaces)
 {
   auto input = RemeshTestShapes::TriangulatedCube();
-  const vtkIdType duplicate[3] = { 2, 0, 1 };  // same vertices as face 0
-  const vtkIdType repeated[3] = { 0, 0, 1 };   // repeated vertex
+  const vtkIdType duplicate[3] = { 2, 0, 1 }; // same vertices as face 0
+  const vtkIdType repeated[3] = { 0, 0, 1 };  // repeated vertex
   input->GetPolys()->InsertNextCell(3, duplicate);
   input->GetPolys()->InsertNextCell(3, repeated);
   const vtkIdType middle = input->GetPoints()->InsertNextPoint(0.5, 0, 0);

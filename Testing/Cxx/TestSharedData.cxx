@@ -27,7 +27,7 @@ std::vector<std::string> SurfaceFiles(const std::filesystem::path& folder)
   {
     const std::string ext = entry.path().extension().string();
     if (entry.is_regular_file() &&
-      (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".vtp" || ext == ".vtk"))
+        (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".vtp" || ext == ".vtk"))
     {
       files.push_back(entry.path().string());
     }
@@ -46,8 +46,14 @@ TEST(SharedData, EveryFileLoadsAndYieldsAValidDecomposition)
   }
   const auto files = SurfaceFiles(folder);
   ASSERT_GT(files.size(), 10u);
-  std::printf("%-48s %9s %7s %7s %7s %7s %6s\n", "file", "triangles", "ridges", "lines",
-    "corners", "patches", "loops");
+  std::printf("%-48s %9s %7s %7s %7s %7s %6s\n",
+    "file",
+    "triangles",
+    "ridges",
+    "lines",
+    "corners",
+    "patches",
+    "loops");
   for (const auto& file : files)
   {
     SCOPED_TRACE(file);
@@ -74,8 +80,13 @@ TEST(SharedData, EveryFileLoadsAndYieldsAValidDecomposition)
     EXPECT_EQ(RemeshTestChecks::CheckDecomposition(surface, filter->GetOutput(1)), "");
     auto count = [&](const char* what) { return RemeshTestChecks::Count(surface, what); };
     EXPECT_EQ(count("HostTriangles"), surface->GetNumberOfCells());
-    std::printf("%-48s %9.0f %7.0f %7.0f %7.0f %7.0f %6.0f\n", name.c_str(), count("HostTriangles"),
-      count("RidgeEdges"), count("NumberOfLines"), count("NumberOfCorners"),
-      count("NumberOfPatches"), count("BoundaryLoops"));
+    std::printf("%-48s %9.0f %7.0f %7.0f %7.0f %7.0f %6.0f\n",
+      name.c_str(),
+      count("HostTriangles"),
+      count("RidgeEdges"),
+      count("NumberOfLines"),
+      count("NumberOfCorners"),
+      count("NumberOfPatches"),
+      count("BoundaryLoops"));
   }
 }

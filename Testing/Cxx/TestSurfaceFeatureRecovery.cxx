@@ -145,15 +145,22 @@ TEST(SurfaceFeatureRecovery, MissingRegionArrayIsAnError)
 
 TEST(SurfaceFeatureRecovery, SameCountsAfterRotationAndScaling)
 {
-  for (auto shape : { RemeshTestShapes::Cube(), RemeshTestShapes::CappedCylinder(32),
-         RemeshTestShapes::LShape(), RemeshTestShapes::Torus() })
+  for (auto shape : { RemeshTestShapes::Cube(),
+         RemeshTestShapes::CappedCylinder(32),
+         RemeshTestShapes::LShape(),
+         RemeshTestShapes::Torus() })
   {
     const auto reference = Recover(shape);
     for (double scale : { 1e-6, 1e6 })
     {
       const auto result = Recover(RemeshTestShapes::RotatedAndScaled(shape, scale));
-      for (const char* name : { "NumberOfLines", "NumberOfCorners", "NumberOfPatches",
-             "HostPoints", "HostTriangles", "RidgeEdges", "BoundaryLoops" })
+      for (const char* name : { "NumberOfLines",
+             "NumberOfCorners",
+             "NumberOfPatches",
+             "HostPoints",
+             "HostTriangles",
+             "RidgeEdges",
+             "BoundaryLoops" })
       {
         EXPECT_EQ(result.Count(name), reference.Count(name)) << name << " at scale " << scale;
       }
@@ -282,9 +289,8 @@ TEST(SurfaceFeatureRecovery, AbortLeavesTheOutputEmpty)
   filter->SetInputData(RemeshTestShapes::Sphere());
   vtkNew<vtkCallbackCommand> abort;
   abort->SetClientData(filter.Get());
-  abort->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<vtkSurfaceFeatureRecovery*>(client)->SetAbortExecute(1);
-  });
+  abort->SetCallback([](vtkObject*, unsigned long, void* client, void*)
+    { static_cast<vtkSurfaceFeatureRecovery*>(client)->SetAbortExecute(1); });
   filter->AddObserver(vtkCommand::ProgressEvent, abort);
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
@@ -311,8 +317,13 @@ TEST(SurfaceFeatureRecovery, ParametersRoundTripAndArePrinted)
   EXPECT_STREQ(filter->GetRegionArrayName(), "Labels");
   std::ostringstream text;
   filter->Print(text);
-  for (const char* name : { "FeatureAngle", "CornerAngle", "DetectRidges", "MergePoints",
-         "RelativeMergeTolerance", "RepairOrientation", "RegionArrayName" })
+  for (const char* name : { "FeatureAngle",
+         "CornerAngle",
+         "DetectRidges",
+         "MergePoints",
+         "RelativeMergeTolerance",
+         "RepairOrientation",
+         "RegionArrayName" })
   {
     EXPECT_NE(text.str().find(name), std::string::npos) << name;
   }

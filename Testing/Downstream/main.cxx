@@ -14,13 +14,14 @@ int main()
   vtkNew<vtkSurfaceFeatureRecovery> recovery;
   recovery->SetInputConnection(cube->GetOutputPort());
   recovery->Update();
-  auto count = [&](const char* name) {
-    return recovery->GetOutput()->GetFieldData()->GetArray(name)->GetTuple1(0);
-  };
-  std::printf("lines %g corners %g patches %g\n", count("NumberOfLines"),
-    count("NumberOfCorners"), count("NumberOfPatches"));
+  auto count = [&](const char* name)
+  { return recovery->GetOutput()->GetFieldData()->GetArray(name)->GetTuple1(0); };
+  std::printf("lines %g corners %g patches %g\n",
+    count("NumberOfLines"),
+    count("NumberOfCorners"),
+    count("NumberOfPatches"));
   return count("NumberOfLines") == 12 && count("NumberOfCorners") == 8 &&
-      count("NumberOfPatches") == 6
-    ? 0
-    : 1;
+             count("NumberOfPatches") == 6
+           ? 0
+           : 1;
 }
