@@ -44,6 +44,107 @@ int Corner(const vtkRemeshHostSurface& host, vtkIdType face, vtkIdType vertex)
   }
   return -1;
 }
+
+//------------------------------------------------------------------------------
+// Follows the boundary loop of a patch from the half-edge `slot` (3 * face +
+// k, on a feature edge), marking every half-edge it runs along in `visited`.
+// At each vertex it turns inside the patch across smooth edges until a
+// feature edge is met. False if the walk does not come back to its start.
+bool FollowLoop(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  vtkIdType slot,
+  std::vector<char>& visited,
+  LoopWalk& walk)
+{
+  auto isFeature = [&](vtkIdType edge)
+  { return features.EdgeKinds[edge] != vtkRemeshEdgeKind::Smooth; };
+  vtkIdType face = slot / 3;
+  int local = static_cast<int>(slot % 3);
+  vtkIdType from = host.Triangles[3 * face + local];
+  const std::size_t limit = host.Triangles.size() + 1;
+  while (walk.Edges.size() < limit)
+  {
+    visited[3 * face + local] = 1;
+    const vtkIdType edge = host.FaceEdges[3 * face + local];
+    const vtkIdType to = host.Edges[edge][0] == from ? host.Edges[edge][1] : host.Edges[edge][0];
+    walk.Vertices.push_back(from);
+    walk.Edges.push_back(edge);
+    vtkIdType g = face;
+    int entered = local;
+    int next = -1;
+    for (vtkIdType turns = 0; turns <= host.VertexFaces.GetRowSize(to); ++turns)
+    {
+      const int c = Corner(host, g, to);
+      const int candidate = (entered == c) ? (c + 2) % 3 : c;
+      const vtkIdType candidateEdge = host.FaceEdges[3 * g + candidate];
+      if (isFeature(candidateEdge))
+      {
+        next = candidate;
+        break;
+      }
+      const vtkIdType twin = host.Twins[3 * g + candidate]; // smooth: two faces
+      g = twin / 3;
+      entered = static_cast<int>(twin % 3);
+    }
+    if (next < 0)
+    {
+      return false;
+    }
+    face = g;
+    local = next;
+    from = to;
+    if (3 * face + local == slot)
+    {
+      walk.Vertices.push_back(walk.Vertices.front());
+      return true;
+    }
+    if (visited[3 * face + local])
+    {
+      return false;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+// Cuts a closed walk into the lines it runs along, starting at a corner.
+// False if the walk does not follow whole lines (an inconsistent input).
+bool CutIntoLineUses(const vtkRemeshFeatures& features,
+  const LoopWalk& walk,
+  std::vector<vtkRemeshLineUse>& uses)
+{
+  const std::size_t n = walk.Edges.size();
+  std::size_t start = n;
+  for (std::size_t j = 0; j < n && start == n; ++j)
+  {
+    start = features.IsCorner(walk.Vertices[j]) ? j : n;
+  }
+  if (start == n)
+  {
+    return false;
+  }
+  for (std::size_t j = 0; j < n;)
+  {
+    const std::size_t at = (start + j) % n;
+    const vtkIdType lineId = features.EdgeLine[walk.Edges[at]];
+    if (lineId < 0)
+    {
+      return false;
+    }
+    const vtkRemeshLine& line = features.Lines[lineId];
+    const bool forward =
+      line.Vertices.front() == walk.Vertices[at] && line.Edges.front() == walk.Edges[at];
+    const bool reversed =
+      !forward && line.Vertices.back() == walk.Vertices[at] && line.Edges.back() == walk.Edges[at];
+    if (!forward && !reversed)
+    {
+      return false;
+    }
+    uses.push_back({ lineId, reversed });
+    j += line.Edges.size();
+  }
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -175,110 +276,20 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(const vtkRemeshHostSurface& hos
   std::sort(starts.begin(), starts.end());
   for (const auto& start : starts)
   {
+    if (visited[start.second])
     {
-      {
-        const vtkIdType patch = start.first;
-        const vtkIdType startFace = start.second / 3;
-        const int k = static_cast<int>(start.second % 3);
-        if (visited[start.second])
-        {
-          continue;
-        }
-        LoopWalk walk;
-        vtkIdType face = startFace;
-        int local = k;
-        vtkIdType from = host.Triangles[3 * face + local];
-        bool closed = false;
-        const std::size_t limit = 3 * static_cast<std::size_t>(numberOfFaces) + 1;
-        while (walk.Edges.size() < limit)
-        {
-          visited[3 * face + local] = 1;
-          const vtkIdType edge = host.FaceEdges[3 * face + local];
-          const vtkIdType to =
-            host.Edges[edge][0] == from ? host.Edges[edge][1] : host.Edges[edge][0];
-          walk.Vertices.push_back(from);
-          walk.Edges.push_back(edge);
-          // Turn around `to` inside the patch until a feature edge is met.
-          vtkIdType g = face;
-          int entered = local;
-          int next = -1;
-          for (vtkIdType turns = 0; turns <= host.VertexFaces.GetRowSize(to); ++turns)
-          {
-            const int c = Corner(host, g, to);
-            const int candidate = (entered == c) ? (c + 2) % 3 : c;
-            const vtkIdType candidateEdge = host.FaceEdges[3 * g + candidate];
-            if (isFeature(candidateEdge))
-            {
-              next = candidate;
-              break;
-            }
-            const vtkIdType* across = host.EdgeFaces.GetRow(candidateEdge);
-            const vtkIdType h = across[0] == g ? across[1] : across[0];
-            entered = host.LocalEdge(h, candidateEdge);
-            g = h;
-          }
-          if (next < 0)
-          {
-            break;
-          }
-          face = g;
-          local = next;
-          from = to;
-          if (face == startFace && local == k)
-          {
-            closed = true;
-            break;
-          }
-          if (visited[3 * face + local])
-          {
-            break;
-          }
-        }
-        if (!closed)
-        {
-          ++brokenLoops;
-          continue;
-        }
-        walk.Vertices.push_back(walk.Vertices.front());
-
-        // 4. Start at a corner and cut the loop into line uses.
-        const std::size_t n = walk.Edges.size();
-        std::size_t start = n;
-        for (std::size_t j = 0; j < n; ++j)
-        {
-          if (features.IsCorner(walk.Vertices[j]))
-          {
-            start = j;
-            break;
-          }
-        }
-        std::vector<vtkRemeshLineUse> uses;
-        bool consistent = start < n;
-        for (std::size_t j = 0; consistent && j < n;)
-        {
-          const std::size_t at = (start + j) % n;
-          const vtkIdType lineId = features.EdgeLine[walk.Edges[at]];
-          consistent = lineId >= 0;
-          if (!consistent)
-          {
-            break;
-          }
-          const vtkRemeshLine& line = features.Lines[lineId];
-          const bool forward =
-            line.Vertices.front() == walk.Vertices[at] && line.Edges.front() == walk.Edges[at];
-          const bool reversed = !forward && line.Vertices.back() == walk.Vertices[at] &&
-                                line.Edges.back() == walk.Edges[at];
-          consistent = forward || reversed;
-          uses.push_back({ lineId, reversed });
-          j += line.Edges.size();
-        }
-        if (!consistent)
-        {
-          ++brokenLoops;
-          continue;
-        }
-        patches.Loops[patch].push_back(std::move(uses));
-      }
+      continue;
+    }
+    LoopWalk walk;
+    std::vector<vtkRemeshLineUse> uses;
+    if (FollowLoop(host, features, start.second, visited, walk) &&
+        CutIntoLineUses(features, walk, uses))
+    {
+      patches.Loops[start.first].push_back(std::move(uses));
+    }
+    else
+    {
+      ++brokenLoops;
     }
   }
   if (brokenLoops > 0)
