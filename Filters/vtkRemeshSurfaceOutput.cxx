@@ -23,6 +23,7 @@
 #include "vtkRemeshHostSurface.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -166,9 +167,10 @@ void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
 
   // Input data: cells from the cell each face came from, points from the
   // input point each prepared point stands for.
+  vtkNew<vtkIdList> from;
+  vtkNew<vtkIdList> to;
+  if (input->GetCellData()->GetNumberOfArrays() > 0)
   {
-    vtkNew<vtkIdList> from;
-    vtkNew<vtkIdList> to;
     from->SetNumberOfIds(numberOfFaces);
     to->SetNumberOfIds(numberOfFaces);
     for (vtkIdType f = 0; f < numberOfFaces; ++f)
@@ -178,6 +180,9 @@ void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
     }
     output->GetCellData()->CopyAllocate(input->GetCellData(), numberOfFaces);
     output->GetCellData()->CopyData(input->GetCellData(), from, to);
+  }
+  if (input->GetPointData()->GetNumberOfArrays() > 0)
+  {
     from->SetNumberOfIds(numberOfPoints);
     to->SetNumberOfIds(numberOfPoints);
     for (vtkIdType p = 0; p < numberOfPoints; ++p)
@@ -210,11 +215,11 @@ void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
 }
 
 //------------------------------------------------------------------------------
-void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshHostSurface& host,
-  const vtkRemeshFeatures& features,
+void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshFeatures& features,
+  vtkPoints* points,
   vtkPolyData* output)
 {
-  output->SetPoints(MakePoints(host));
+  output->SetPoints(points);
   const vtkIdType numberOfLines = static_cast<vtkIdType>(features.Lines.size());
   vtkNew<vtkCellArray> cells;
   auto lineIds = MakeIntArray("LineId", numberOfLines);
@@ -241,6 +246,14 @@ void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshHostSurface& host,
     output->GetCellData()->AddArray(array);
   }
   output->GetCellData()->SetActiveScalars("LineKind");
+  // LineKind values by name, so a reader of the file needs no documentation.
+  vtkNew<vtkStringArray> names;
+  names->SetName("LineKindNames");
+  for (int kind = 0; kind <= static_cast<int>(vtkRemeshEdgeKind::User); ++kind)
+  {
+    names->InsertNextValue(vtkRemeshEdgeKindName(static_cast<vtkRemeshEdgeKind>(kind)));
+  }
+  output->GetFieldData()->AddArray(names);
 }
 
 //------------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include <vector> // for std::vector
 
 class vtkFieldData;
+class vtkPoints;
 class vtkPolyData;
 class vtkRemeshHostSurface;
 
@@ -59,10 +60,9 @@ public:
     const vtkRemeshPatches& patches,
     vtkPolyData* output);
 
-  /// The lines as polylines with LineId, LineKind, Closed, Internal, PatchA, PatchB.
-  static void WriteLines(const vtkRemeshHostSurface& host,
-    const vtkRemeshFeatures& features,
-    vtkPolyData* output);
+  /// The lines as polylines with LineId, LineKind, Closed, Internal, PatchA,
+  /// PatchB, on `points` (those of the surface written by WriteSurface).
+  static void WriteLines(const vtkRemeshFeatures& features, vtkPoints* points, vtkPolyData* output);
 
   /// One single-value array per count (NumberOfPatches, NumberOfCorners, ...).
   static void WriteCounts(const vtkRemeshPreparedSurface& prepared,

@@ -197,7 +197,7 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   // Outputs: the prepared surface with patch ids and corners, and the lines.
   timer->StartTimer();
   vtkRemeshSurfaceOutput::WriteSurface(input, prepared, host, features, patches, surface);
-  vtkRemeshSurfaceOutput::WriteLines(host, features, lines);
+  vtkRemeshSurfaceOutput::WriteLines(features, surface->GetPoints(), lines);
   timer->StopTimer();
   times.Output = timer->GetElapsedTime();
   vtkRemeshSurfaceOutput::WriteCounts(prepared, host, features, patches, surface->GetFieldData());

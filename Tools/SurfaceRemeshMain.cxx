@@ -21,6 +21,7 @@
 #include "vtkVersion.h"
 
 #include <cmath>
+#include <malloc.h>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -320,6 +321,11 @@ void PrintWarnings(const Options& options)
 //------------------------------------------------------------------------------
 int main(int argc, char* argv[])
 {
+  // The stages allocate and free several hundred MB on large surfaces. Keep
+  // freed memory in the heap (no per-block mmap, no trimming) so that later
+  // stages reuse pages already faulted in instead of zero-filling new ones.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const Options options = ParseArguments(argc, argv);
   surface_remesh::CaptureVTKMessages();
   vtkNew<vtkTimerLog> total;
