@@ -19,6 +19,7 @@ set(test_sources
 add_executable(DiscreteSurfaceRemesherTests ${test_sources})
 target_link_libraries(DiscreteSurfaceRemesherTests PRIVATE
   DiscreteSurfaceRemesher::Filters
+  dsr_surface_io
   VTK::CommonComputationalGeometry
   VTK::CommonCore
   VTK::CommonDataModel

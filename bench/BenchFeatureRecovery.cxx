@@ -7,6 +7,7 @@
 // Reads FILE once (reading is not timed), then runs the public filter and each
 // internal stage N times and prints the best time of each and the input
 // triangles per second of preparation + recovery together.
+#include "SurfaceRemeshIO.h"
 #include "vtkRemeshFeatureDetection.h"
 #include "vtkRemeshHostPreparation.h"
 #include "vtkRemeshHostSurface.h"
@@ -16,14 +17,9 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataReader.h"
 #include "vtkSMPTools.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
 #include <chrono>
@@ -47,51 +43,6 @@ double Best(int repeat, const std::function<void()>& work)
   return best;
 }
 
-vtkSmartPointer<vtkPolyData> Read(const std::string& path)
-{
-  auto endsWith = [&](const char* s)
-  {
-    const std::string suffix(s);
-    return path.size() >= suffix.size() &&
-           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (endsWith(".vtp"))
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (endsWith(".stl"))
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    r->MergingOff();
-    reader = r;
-  }
-  else if (endsWith(".ply"))
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (endsWith(".obj"))
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  reader->Update();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->ShallowCopy(reader->GetOutputDataObject(0));
-  return data;
-}
 }
 
 int main(int argc, char* argv[])
@@ -118,7 +69,13 @@ int main(int argc, char* argv[])
   {
     vtkSMPTools::Initialize(threads);
   }
-  vtkSmartPointer<vtkPolyData> input = Read(argv[1]);
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input = surface_remesh::ReadSurface(argv[1], error);
+  if (!input)
+  {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
   const double triangles = static_cast<double>(input->GetNumberOfPolys());
   if (triangles <= 0)
   {

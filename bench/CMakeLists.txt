@@ -2,11 +2,6 @@
 add_executable(dsr-bench-features BenchFeatureRecovery.cxx)
 target_link_libraries(dsr-bench-features PRIVATE
   DiscreteSurfaceRemesher::Filters
+  dsr_surface_io
   VTK::CommonCore
-  VTK::CommonDataModel
-  VTK::IOGeometry
-  VTK::IOLegacy
-  VTK::IOPLY
-  VTK::IOXML)
-vtk_module_autoinit(TARGETS dsr-bench-features
-  MODULES VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
+  VTK::CommonDataModel)

@@ -1,25 +1,21 @@
 // SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "RemeshTestShapes.h"
+#include "SurfaceRemeshIO.h"
 
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
 #include "vtkPlaneSource.h"
 #include "vtkPoints.h"
-#include "vtkPolyDataReader.h"
-#include "vtkSTLReader.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <cmath>
 #include <vector>
@@ -212,47 +208,7 @@ vtkSmartPointer<vtkPolyData> WithCellReversed(vtkPolyData* input, vtkIdType cell
 
 vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 {
-  auto endsWith = [&](const char* suffix)
-  {
-    const std::string s(suffix);
-    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (endsWith(".stl"))
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(path.c_str());
-    stl->MergingOff();
-    reader = stl;
-  }
-  else if (endsWith(".obj"))
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(path.c_str());
-    reader = obj;
-  }
-  else if (endsWith(".ply"))
-  {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(path.c_str());
-    reader = ply;
-  }
-  else if (endsWith(".vtp"))
-  {
-    auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    vtp->SetFileName(path.c_str());
-    reader = vtp;
-  }
-  else if (endsWith(".vtk"))
-  {
-    auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-    legacy->SetFileName(path.c_str());
-    reader = legacy;
-  }
-  else
-  {
-    return nullptr;
-  }
-  return Copy(reader);
+  std::string error;
+  return surface_remesh::ReadSurface(path, error);
 }
 }

@@ -39,7 +39,7 @@ vtkSmartPointer<vtkPolyData> TetrahedraTouchingAtAVertex();
 vtkSmartPointer<vtkPolyData> RotatedAndScaled(vtkPolyData* input, double scale);
 /// Copy of `input` with the cell `cell` reversed.
 vtkSmartPointer<vtkPolyData> WithCellReversed(vtkPolyData* input, vtkIdType cell);
-/// Reads a surface by extension (stl, obj, ply, vtp, vtk); nullptr if unsupported.
+/// Reads a surface as surface-remesh does; nullptr if it cannot.
 vtkSmartPointer<vtkPolyData> Read(const std::string& path);
 }
 
