@@ -2,13 +2,18 @@ set(classes
   vtkSurfaceFeatureRecovery)
 
 set(private_classes
+  vtkRemeshAdvancingFront
   vtkRemeshFeatureDetection
+  vtkRemeshFeatureStages
   vtkRemeshHostPreparation
+  vtkRemeshHostLocator
   vtkRemeshHostSurface
+  vtkRemeshLineDiscretization
   vtkRemeshPatchRecovery
   vtkRemeshSurfaceOutput)
 
 set(private_headers
+  vtkRemeshSizingField.h
   vtkRemeshTypes.h)
 
 vtk_module_add_module(DiscreteSurfaceRemesher::Filters

@@ -166,5 +166,48 @@ struct vtkRemeshPatches
   std::vector<std::vector<std::vector<vtkRemeshLineUse>>> Loops;
 };
 
+/// Where a point of the new mesh comes from.
+enum class vtkRemeshPointKind : std::uint8_t
+{
+  Corner = 0,   ///< a corner of the host (kept exactly)
+  Line = 1,     ///< on a discrete line
+  Interior = 2, ///< inside a patch
+};
+
+/// The points of the new mesh, each with its host face and barycentric
+/// coordinates there (surface-to-surface interpolation, paper §5).
+struct vtkRemeshMeshPoints
+{
+  std::vector<double> X;           ///< 3 per point
+  std::vector<vtkIdType> HostFace; ///< per point
+  std::vector<double> Bary;        ///< 3 per point: weights of the host face's corners
+  std::vector<vtkRemeshPointKind> Kind;
+  std::vector<vtkIdType> Owner; ///< host vertex (corner), line, or patch
+
+  vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->HostFace.size()); }
+  const double* GetPoint(vtkIdType id) const { return this->X.data() + 3 * id; }
+  vtkIdType Add(const double x[3],
+    vtkIdType face,
+    const double bary[3],
+    vtkRemeshPointKind kind,
+    vtkIdType owner)
+  {
+    this->X.insert(this->X.end(), x, x + 3);
+    this->HostFace.push_back(face);
+    this->Bary.insert(this->Bary.end(), bary, bary + 3);
+    this->Kind.push_back(kind);
+    this->Owner.push_back(owner);
+    return static_cast<vtkIdType>(this->HostFace.size()) - 1;
+  }
+};
+
+/// The discretised lines: per line, the new points from its first corner to
+/// its last (global ids in vtkRemeshMeshPoints).
+struct vtkRemeshLinePoints
+{
+  std::vector<std::vector<vtkIdType>> Points; ///< per line
+  std::vector<vtkIdType> CornerPoint;         ///< per host vertex: its point, or -1
+};
+
 #endif
 // VTK-HeaderTest-Exclude: vtkRemeshTypes.h

@@ -17,10 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkRemeshFeatureDetection.h"
-#include "vtkRemeshHostPreparation.h"
-#include "vtkRemeshHostSurface.h"
-#include "vtkRemeshPatchRecovery.h"
+#include "vtkRemeshFeatureStages.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -92,107 +89,36 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 1; // empty in, empty out
   }
-  vtkNew<vtkTimerLog> timer;
-  vtkRemeshSurfaceOutput::StageTimes times;
-
-  // Prepare the host: triangles only, merged points, no degenerate faces.
-  timer->StartTimer();
-  vtkRemeshHostPreparation preparation;
-  preparation.RelativeMergeTolerance = this->MergePoints ? this->RelativeMergeTolerance : -1.0;
-  vtkRemeshPreparedSurface prepared = preparation.Execute(input);
-  const auto& counts = prepared.Counts;
-  if (counts.SkippedVertices + counts.SkippedLines > 0)
+  // Prepare the host, find feature edges, corners, lines and patches (§2).
+  vtkRemeshFeatureStages stages;
+  stages.FeatureAngle = this->FeatureAngle;
+  stages.CornerAngle = this->CornerAngle;
+  stages.DetectRidges = this->DetectRidges;
+  stages.MergePoints = this->MergePoints;
+  stages.RelativeMergeTolerance = this->RelativeMergeTolerance;
+  stages.RepairOrientation = this->RepairOrientation;
+  stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
+  const vtkRemeshStatus status = stages.Execute(
+    input, userLines, [this](double fraction) { return this->ReportProgress(0.9 * fraction); });
+  for (const auto& warning : stages.Warnings)
   {
-    vtkWarningMacro(<< "The input's " << counts.SkippedVertices << " vertex and "
-                    << counts.SkippedLines << " line cell(s) are put aside: only polygons and "
-                    << "triangle strips are surfaces.");
+    vtkWarningMacro(<< warning);
   }
-  if (counts.InvalidFaces > 0)
+  if (!status.Ok)
   {
-    vtkWarningMacro(<< counts.InvalidFaces << " face(s) refer to point ids that do not exist "
-                    << "and are dropped.");
-  }
-  if (counts.NonFinitePoints > 0)
-  {
-    vtkWarningMacro(<< counts.NonFinitePoints << " input point(s) have NaN or infinite "
-                    << "coordinates; the " << counts.NonFiniteFaces
-                    << " face(s) using them are dropped.");
-  }
-  if (!prepared.Status.Ok)
-  {
-    vtkErrorMacro("Cannot recover features: " << prepared.Status.Message << ".");
+    vtkErrorMacro("Cannot recover features: " << status.Message << ".");
     return 0;
   }
-  std::vector<int> faceRegions;
-  if (this->RegionArrayName && *this->RegionArrayName)
-  {
-    std::string message;
-    if (!vtkRemeshSurfaceOutput::RegionLabels(
-          input, this->RegionArrayName, prepared, faceRegions, message))
-    {
-      vtkErrorMacro("Cannot recover features: " << message << ".");
-      return 0;
-    }
-  }
-  timer->StopTimer();
-  times.Prepare = timer->GetElapsedTime();
-  if (this->ReportProgress(0.3))
+  if (stages.Aborted)
   {
     return 1;
   }
-
-  // Edge table, neighbours and a consistent orientation.
-  timer->StartTimer();
-  vtkRemeshHostSurface::Options hostOptions;
-  hostOptions.RepairOrientation = this->RepairOrientation;
-  // The host takes over the prepared points and triangles.
-  const vtkRemeshHostSurface host = vtkRemeshHostSurface::Build(
-    std::move(prepared.Points), std::move(prepared.Triangles), prepared.Bounds, hostOptions);
-  timer->StopTimer();
-  times.Host = timer->GetElapsedTime();
-  if (this->ReportProgress(0.55))
-  {
-    return 1;
-  }
-
-  // Feature edges, corners and the lines between corners (paper §2).
-  timer->StartTimer();
-  vtkRemeshFeatureDetection detection;
-  detection.FeatureAngle = this->FeatureAngle;
-  detection.CornerAngle = this->CornerAngle;
-  detection.DetectRidges = this->DetectRidges;
-  detection.FaceRegions = std::move(faceRegions);
-  if (userLines)
-  {
-    detection.UserEdges =
-      vtkRemeshSurfaceOutput::MatchUserEdges(userLines, host, prepared.MergeTolerance);
-  }
-  vtkRemeshFeatures features = detection.Execute(host);
-  if (features.UnmatchedUserSegments > 0)
-  {
-    vtkWarningMacro(<< features.UnmatchedUserSegments
-                    << " user feature segment(s) match no edge of the surface and are ignored.");
-  }
-  timer->StopTimer();
-  times.Features = timer->GetElapsedTime();
-  if (this->ReportProgress(0.75))
-  {
-    return 1;
-  }
-
-  // Patches by flood fill across smooth edges, with their boundary loops.
-  timer->StartTimer();
-  const vtkRemeshPatches patches = vtkRemeshPatchRecovery().Execute(host, features);
-  if (!patches.Status.Ok)
-  {
-    vtkWarningMacro("Patch boundaries: " << patches.Status.Message << ".");
-  }
-  timer->StopTimer();
-  times.Patches = timer->GetElapsedTime();
-  if (this->ReportProgress(0.85))
-  {
-    return 1;
-  }
+  const auto& prepared = stages.Prepared;
+  const auto& host = stages.Host;
+  const auto& features = stages.Features;
+  const auto& patches = stages.Patches;
+  vtkNew<vtkTimerLog> timer;
+  auto times = stages.Times;
 
   // Outputs: the prepared surface with patch ids and corners, and the lines.
   timer->StartTimer();

@@ -1,0 +1,833 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * The advancing front on a discrete surface (Löhner 1996, §3-4; steps F4-F14).
+ *
+ * Terms: a side is a directed front edge (a, b) with the region still to mesh
+ * on its left, seen from the side the host normal points to; front points are
+ * the points of live sides. Sides live in a min-heap on their length plus a
+ * penalty per failure, so failed sides wait until the rest has advanced.
+ *
+ * One step (side a -> b, length L, midpoint m):
+ *   F5  host face of m on the patch (walk from a's host face) and its normal n;
+ *       frame t = (b - a) / L, d = n x t, so the new point goes along +d;
+ *   F6  desired size h(m), radius r = clamp(h, 0.55 L, 2 L), ideal point
+ *       p = m + d sqrt(r^2 - L^2 / 4), projected onto the patch;
+ *   F7  candidates: front points within 1.5-3 r of p that lie on the left of
+ *       the side, whose normal is within the angle of visibility of n and that
+ *       are near the tangent plane; the close ones before the new point;
+ *   F8  a candidate c is accepted if the triangle (a, b, c) faces along n, has
+ *       angles within the current bounds, its new sides cross no front side and
+ *       it holds no front point, all in 2D in the frame (t, d); a new point
+ *       must also keep 0.5 r from front points and 0.3 r from front sides;
+ *   F9  update: a new side that is the reverse of a live one closes both.
+ * Failing sides retry with wider bounds (angles 30, 20, 12, 6, 2 degrees and a
+ * larger search). What is left when the heap is empty is split into loops and
+ * closed by ear clipping in each loop's own tangent plane (best ear first).
+ */
+#include "vtkRemeshAdvancingFront.h"
+
+#include "vtkMath.h"
+#include "vtkRemeshHostLocator.h"
+#include "vtkRemeshSizingField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace
+{
+constexpr int Levels = 5;
+const double LevelAngle[Levels] = { 1.0, 0.66, 0.4, 0.2, 0.066 }; // x MinimumAngle
+const double LevelMaxAngle[Levels] = { 120.0, 140.0, 155.0, 168.0, 176.0 };
+const double LevelSearch[Levels] = { 1.5, 2.0, 2.5, 3.0, 3.5 };
+
+//------------------------------------------------------------------------------
+struct Vec
+{
+  double x, y, z;
+  Vec() = default;
+  Vec(double a, double b, double c)
+    : x(a)
+    , y(b)
+    , z(c)
+  {
+  }
+  explicit Vec(const double* p)
+    : x(p[0])
+    , y(p[1])
+    , z(p[2])
+  {
+  }
+  Vec operator+(const Vec& o) const { return { x + o.x, y + o.y, z + o.z }; }
+  Vec operator-(const Vec& o) const { return { x - o.x, y - o.y, z - o.z }; }
+  Vec operator*(double s) const { return { x * s, y * s, z * s }; }
+  double Dot(const Vec& o) const { return x * o.x + y * o.y + z * o.z; }
+  Vec Cross(const Vec& o) const
+  {
+    return { y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x };
+  }
+  double Norm() const { return std::sqrt(this->Dot(*this)); }
+  Vec Unit() const
+  {
+    const double n = this->Norm();
+    return n > 0.0 ? *this * (1.0 / n) : Vec(0, 0, 0);
+  }
+};
+
+struct P2
+{
+  double x, y;
+};
+
+//------------------------------------------------------------------------------
+double Orient(const P2& a, const P2& b, const P2& c)
+{
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+//------------------------------------------------------------------------------
+// Proper intersection of segments pq and rs (shared endpoints do not count).
+bool SegmentsCross(const P2& p, const P2& q, const P2& r, const P2& s, double eps)
+{
+  const double d1 = Orient(p, q, r), d2 = Orient(p, q, s);
+  const double d3 = Orient(r, s, p), d4 = Orient(r, s, q);
+  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) &&
+         ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+}
+
+//------------------------------------------------------------------------------
+double SegmentDistance(const P2& p, const P2& a, const P2& b)
+{
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  const double ex = a.x + t * dx - p.x, ey = a.y + t * dy - p.y;
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+//------------------------------------------------------------------------------
+// Smallest and largest angle (degrees) of a 3D triangle.
+void Angles(const Vec& a, const Vec& b, const Vec& c, double& smallest, double& largest)
+{
+  const Vec corners[3] = { a, b, c };
+  smallest = 180.0;
+  largest = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec u = corners[(k + 1) % 3] - corners[k];
+    const Vec v = corners[(k + 2) % 3] - corners[k];
+    const double nu = u.Norm(), nv = v.Norm();
+    double angle = 0.0;
+    if (nu > 0.0 && nv > 0.0)
+    {
+      angle = vtkMath::DegreesFromRadians(std::atan2(u.Cross(v).Norm(), u.Dot(v)));
+    }
+    smallest = std::min(smallest, angle);
+    largest = std::max(largest, angle);
+  }
+}
+
+//------------------------------------------------------------------------------
+class Front
+{
+public:
+  Front(vtkRemeshHostLocator& locator,
+    const vtkRemeshSizingField& size,
+    vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    vtkRemeshAdvancingFront::Counts& counts,
+    const vtkRemeshAdvancingFront& options)
+    : Locator(locator)
+    , Size(size)
+    , Points(points)
+    , Triangles(triangles)
+    , Stats(counts)
+    , Options(options)
+  {
+    this->Cell = std::max(size.LargestSize(), 1e-300);
+  }
+
+  bool Seed();
+  void AddSide(vtkIdType a, vtkIdType b);
+  void Advance();
+  std::string CloseHoles();
+  std::size_t LiveSides() const { return this->SideLookup.size(); }
+
+private:
+  struct Side
+  {
+    int A, B; // local point ids
+    bool Alive;
+    int Failures;
+    double Priority;
+  };
+  struct Local
+  {
+    vtkIdType Global;
+    Vec X;
+    Vec Normal;
+    vtkIdType Face; // host face on this patch
+    int Degree;     // live sides at this point
+  };
+  struct Candidate
+  {
+    int Point; // local id, or -1 for the new point
+    double Distance;
+  };
+
+  int LocalOf(vtkIdType global);
+  int NewPoint(const vtkRemeshHostPoint& where);
+  std::uint64_t CellKey(const Vec& x) const;
+  std::uint64_t CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  void Gather(const Vec& low, const Vec& high, std::vector<int>& sides, std::vector<int>& points);
+  bool TrySide(int side);
+  bool Valid(int a,
+    int b,
+    int c,
+    const Vec& cx,
+    const Vec& n,
+    const Vec& t,
+    const Vec& d,
+    const Vec& m,
+    double r,
+    int level,
+    int side);
+  void Accept(int side, int c);
+  void Push(int side);
+  void KillSide(int side);
+  std::uint64_t Key(int a, int b) const
+  {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+           static_cast<std::uint32_t>(b);
+  }
+
+  vtkRemeshHostLocator& Locator;
+  const vtkRemeshSizingField& Size;
+  vtkRemeshMeshPoints& Points;
+  std::vector<vtkIdType>& Triangles;
+  vtkRemeshAdvancingFront::Counts& Stats;
+  const vtkRemeshAdvancingFront& Options;
+  double Cell;
+
+  std::vector<Local> Locals;
+  std::unordered_map<vtkIdType, int> GlobalToLocal;
+  std::vector<Side> Sides;
+  std::unordered_map<std::uint64_t, int> SideLookup;             // live sides by (a, b)
+  std::unordered_map<std::uint64_t, std::vector<int>> SideGrid;  // by midpoint
+  std::unordered_map<std::uint64_t, std::vector<int>> PointGrid; // by position
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
+  std::vector<int> ScratchSides, ScratchPoints;
+};
+
+//------------------------------------------------------------------------------
+std::uint64_t Front::CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const
+{
+  const std::uint64_t mask = (1u << 21) - 1;
+  return ((static_cast<std::uint64_t>(i) & mask) << 42) |
+         ((static_cast<std::uint64_t>(j) & mask) << 21) | (static_cast<std::uint64_t>(k) & mask);
+}
+
+//------------------------------------------------------------------------------
+std::uint64_t Front::CellKey(const Vec& x) const
+{
+  return this->CellKey(static_cast<std::int64_t>(std::floor(x.x / this->Cell)),
+    static_cast<std::int64_t>(std::floor(x.y / this->Cell)),
+    static_cast<std::int64_t>(std::floor(x.z / this->Cell)));
+}
+
+//------------------------------------------------------------------------------
+void Front::Gather(const Vec& low,
+  const Vec& high,
+  std::vector<int>& sides,
+  std::vector<int>& points)
+{
+  sides.clear();
+  points.clear();
+  // Sides are filed by midpoint: widen by half the longest side (<= 2 cells).
+  const double margin = 2.0 * this->Cell;
+  const std::int64_t i0 = static_cast<std::int64_t>(std::floor((low.x - margin) / this->Cell));
+  const std::int64_t i1 = static_cast<std::int64_t>(std::floor((high.x + margin) / this->Cell));
+  const std::int64_t j0 = static_cast<std::int64_t>(std::floor((low.y - margin) / this->Cell));
+  const std::int64_t j1 = static_cast<std::int64_t>(std::floor((high.y + margin) / this->Cell));
+  const std::int64_t k0 = static_cast<std::int64_t>(std::floor((low.z - margin) / this->Cell));
+  const std::int64_t k1 = static_cast<std::int64_t>(std::floor((high.z + margin) / this->Cell));
+  for (std::int64_t i = i0; i <= i1; ++i)
+  {
+    for (std::int64_t j = j0; j <= j1; ++j)
+    {
+      for (std::int64_t k = k0; k <= k1; ++k)
+      {
+        const std::uint64_t key = this->CellKey(i, j, k);
+        auto s = this->SideGrid.find(key);
+        if (s != this->SideGrid.end())
+        {
+          auto& list = s->second;
+          // Drop dead sides while passing by.
+          list.erase(std::remove_if(
+                       list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
+            list.end());
+          sides.insert(sides.end(), list.begin(), list.end());
+        }
+        auto p = this->PointGrid.find(key);
+        if (p != this->PointGrid.end())
+        {
+          for (int id : p->second)
+          {
+            if (this->Locals[id].Degree > 0)
+            {
+              points.push_back(id);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+int Front::LocalOf(vtkIdType global)
+{
+  auto it = this->GlobalToLocal.find(global);
+  if (it != this->GlobalToLocal.end())
+  {
+    return it->second;
+  }
+  // A boundary point: its host face and normal on this patch's side.
+  const Vec x(this->Points.GetPoint(global));
+  const vtkRemeshHostPoint where = this->Locator.Project(&x.x, this->Points.HostFace[global]);
+  Local local{ global, x, Vec(this->Locator.FaceNormal(where.Face)), where.Face, 0 };
+  const int id = static_cast<int>(this->Locals.size());
+  this->Locals.push_back(local);
+  this->GlobalToLocal[global] = id;
+  this->PointGrid[this->CellKey(x)].push_back(id);
+  return id;
+}
+
+//------------------------------------------------------------------------------
+int Front::NewPoint(const vtkRemeshHostPoint& where)
+{
+  const vtkIdType global = this->Points.Add(
+    where.X, where.Face, where.Bary, vtkRemeshPointKind::Interior, this->Options.Patch);
+  ++this->Stats.NewPoints;
+  return this->LocalOf(global);
+}
+
+//------------------------------------------------------------------------------
+void Front::Push(int side)
+{
+  const Side& s = this->Sides[side];
+  this->Heap.emplace(s.Priority, side);
+}
+
+//------------------------------------------------------------------------------
+void Front::AddSide(vtkIdType ga, vtkIdType gb)
+{
+  const int a = this->LocalOf(ga), b = this->LocalOf(gb);
+  if (a == b)
+  {
+    return;
+  }
+  auto reverse = this->SideLookup.find(this->Key(b, a));
+  if (reverse != this->SideLookup.end() && this->Sides[reverse->second].Alive)
+  {
+    this->KillSide(reverse->second); // the two sides close each other
+    return;
+  }
+  if (this->SideLookup.count(this->Key(a, b)))
+  {
+    return; // the same side twice: keep one
+  }
+  const double length = (this->Locals[b].X - this->Locals[a].X).Norm();
+  const int id = static_cast<int>(this->Sides.size());
+  this->Sides.push_back({ a, b, true, 0, length });
+  this->SideLookup[this->Key(a, b)] = id;
+  ++this->Locals[a].Degree;
+  ++this->Locals[b].Degree;
+  this->SideGrid[this->CellKey((this->Locals[a].X + this->Locals[b].X) * 0.5)].push_back(id);
+  this->Push(id);
+}
+
+//------------------------------------------------------------------------------
+void Front::KillSide(int side)
+{
+  Side& s = this->Sides[side];
+  if (!s.Alive)
+  {
+    return;
+  }
+  s.Alive = false;
+  this->SideLookup.erase(this->Key(s.A, s.B));
+  --this->Locals[s.A].Degree;
+  --this->Locals[s.B].Degree;
+}
+
+//------------------------------------------------------------------------------
+bool Front::Seed()
+{
+  // A closed patch: one triangle of the desired size on its largest face.
+  const auto& faces = this->Locator.GetFaces();
+  if (faces.empty())
+  {
+    return false;
+  }
+  vtkIdType best = faces[0];
+  double bestArea = -1.0;
+  for (vtkIdType f : faces)
+  {
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double bary[3] = { 0, 0, 0 };
+      bary[k] = 1.0;
+      this->Locator.Evaluate(f, bary, corner[k]);
+    }
+    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
+    const double area = u.Cross(v).Norm();
+    if (area > bestArea)
+    {
+      bestArea = area;
+      best = f;
+    }
+  }
+  const double third[3] = { 1.0 / 3, 1.0 / 3, 1.0 / 3 };
+  double centre[3];
+  this->Locator.Evaluate(best, third, centre);
+  const Vec n(this->Locator.FaceNormal(best));
+  Vec u = (std::fabs(n.x) < 0.9 ? Vec(1, 0, 0) : Vec(0, 1, 0)).Cross(n).Unit();
+  const Vec v = n.Cross(u);
+  const double radius = this->Size.Size(centre) / std::sqrt(3.0);
+  vtkIdType ids[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double angle = 2.0 * vtkMath::Pi() * k / 3.0;
+    const Vec x = Vec(centre) + (u * std::cos(angle) + v * std::sin(angle)) * radius;
+    const vtkRemeshHostPoint where = this->Locator.Project(&x.x, best);
+    ids[k] = this->Locals[this->NewPoint(where)].Global;
+  }
+  this->Triangles.insert(this->Triangles.end(), { ids[0], ids[1], ids[2] });
+  ++this->Stats.Triangles;
+  // The rest of the patch lies outside: the sides run the other way round.
+  this->AddSide(ids[0], ids[2]);
+  this->AddSide(ids[2], ids[1]);
+  this->AddSide(ids[1], ids[0]);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool Front::Valid(int a,
+  int b,
+  int c,
+  const Vec& cx,
+  const Vec& n,
+  const Vec& t,
+  const Vec& d,
+  const Vec& m,
+  double r,
+  int level,
+  int side)
+{
+  const Vec& ax = this->Locals[a].X;
+  const Vec& bx = this->Locals[b].X;
+  // Faces along n, with angles within the bounds of this level.
+  if ((bx - ax).Cross(cx - ax).Dot(n) <= 0.0)
+  {
+    return false;
+  }
+  double smallest, largest;
+  Angles(ax, bx, cx, smallest, largest);
+  if (smallest < this->Options.MinimumAngle * LevelAngle[level] || largest > LevelMaxAngle[level])
+  {
+    return false;
+  }
+  auto to2D = [&](const Vec& x)
+  {
+    const Vec e = x - m;
+    return P2{ e.Dot(t), e.Dot(d) };
+  };
+  const P2 a2 = to2D(ax), b2 = to2D(bx), c2 = to2D(cx);
+  const double scale = (bx - ax).Norm();
+  const double eps = 1e-12 * scale * scale;
+  // Front items near the triangle, in its tangent plane and facing its way.
+  Vec low(
+    std::min({ ax.x, bx.x, cx.x }), std::min({ ax.y, bx.y, cx.y }), std::min({ ax.z, bx.z, cx.z }));
+  Vec high(
+    std::max({ ax.x, bx.x, cx.x }), std::max({ ax.y, bx.y, cx.y }), std::max({ ax.z, bx.z, cx.z }));
+  const Vec pad(0.5 * r, 0.5 * r, 0.5 * r);
+  this->Gather(low - pad, high + pad, this->ScratchSides, this->ScratchPoints);
+  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
+  auto visible = [&](int p)
+  {
+    const Local& q = this->Locals[p];
+    return q.Normal.Dot(n) > cosVisible && std::fabs((q.X - m).Dot(n)) < 1.5 * r;
+  };
+  const bool isNew = c < 0;
+  for (int p : this->ScratchPoints)
+  {
+    if (p == a || p == b || p == c || !visible(p))
+    {
+      continue;
+    }
+    const P2 q = to2D(this->Locals[p].X);
+    // A front point inside the new triangle.
+    if (Orient(a2, b2, q) > eps && Orient(b2, c2, q) > eps && Orient(c2, a2, q) > eps)
+    {
+      return false;
+    }
+    if (isNew)
+    {
+      const double dx = q.x - c2.x, dy = q.y - c2.y;
+      if (dx * dx + dy * dy < 0.25 * r * r)
+      {
+        return false; // too close to a front point: that point is a candidate
+      }
+    }
+  }
+  for (int s : this->ScratchSides)
+  {
+    if (s == side)
+    {
+      continue;
+    }
+    const Side& other = this->Sides[s];
+    if (!visible(other.A) && !visible(other.B))
+    {
+      continue;
+    }
+    const P2 u = to2D(this->Locals[other.A].X), v = to2D(this->Locals[other.B].X);
+    const bool touchesA = other.A == a || other.B == a;
+    const bool touchesB = other.A == b || other.B == b;
+    const bool touchesC = !isNew && (other.A == c || other.B == c);
+    if (!(touchesA || touchesC) && SegmentsCross(a2, c2, u, v, eps))
+    {
+      return false;
+    }
+    if (!(touchesB || touchesC) && SegmentsCross(c2, b2, u, v, eps))
+    {
+      return false;
+    }
+    if (isNew && SegmentDistance(c2, u, v) < 0.3 * r)
+    {
+      return false;
+    }
+    // A side whose ends are both inside (possible when it touches a or b).
+    const P2 mid{ 0.5 * (u.x + v.x), 0.5 * (u.y + v.y) };
+    if (Orient(a2, b2, mid) > eps && Orient(b2, c2, mid) > eps && Orient(c2, a2, mid) > eps)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void Front::Accept(int side, int c)
+{
+  const int a = this->Sides[side].A, b = this->Sides[side].B;
+  this->Triangles.insert(this->Triangles.end(),
+    { this->Locals[a].Global, this->Locals[b].Global, this->Locals[c].Global });
+  ++this->Stats.Triangles;
+  this->KillSide(side);
+  this->AddSide(this->Locals[a].Global, this->Locals[c].Global);
+  this->AddSide(this->Locals[c].Global, this->Locals[b].Global);
+}
+
+//------------------------------------------------------------------------------
+bool Front::TrySide(int side)
+{
+  const Side s = this->Sides[side];
+  const Local& pa = this->Locals[s.A];
+  const Local& pb = this->Locals[s.B];
+  const double length = (pb.X - pa.X).Norm();
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  const Vec m = (pa.X + pb.X) * 0.5;
+  // F5: host normal at the midpoint, on this patch.
+  const vtkRemeshHostPoint mid = this->Locator.Project(&m.x, pa.Face);
+  Vec n = Vec(this->Locator.FaceNormal(mid.Face));
+  const Vec t = (pb.X - pa.X) * (1.0 / length);
+  Vec d = n.Cross(t).Unit();
+  if (d.Norm() == 0.0)
+  {
+    n = (pa.Normal + pb.Normal).Unit();
+    d = n.Cross(t).Unit();
+  }
+  n = t.Cross(d); // orthonormal frame (t, d, n)
+  // F6: the ideal point at the desired size.
+  const double h = this->Size.Size(&m.x);
+  const double r = std::min(2.0 * length, std::max(0.55 * length, h));
+  const double height = std::sqrt(std::max(r * r - 0.25 * length * length, 0.01 * length * length));
+  const Vec ideal = m + d * height;
+  const int level = std::min(s.Failures, Levels - 1);
+
+  // F7: candidates among the front points.
+  const double search = LevelSearch[level] * r;
+  const Vec pad(search, search, search);
+  this->Gather(ideal - pad, ideal + pad, this->ScratchSides, this->ScratchPoints);
+  std::vector<Candidate> candidates;
+  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
+  for (int p : this->ScratchPoints)
+  {
+    if (p == s.A || p == s.B)
+    {
+      continue;
+    }
+    const Local& q = this->Locals[p];
+    const double distance = (q.X - ideal).Norm();
+    if (distance > search || q.Normal.Dot(n) <= cosVisible || (q.X - m).Dot(d) <= 0.0)
+    {
+      continue;
+    }
+    candidates.push_back({ p, distance });
+  }
+  std::sort(candidates.begin(),
+    candidates.end(),
+    [](const Candidate& x, const Candidate& y) { return x.Distance < y.Distance; });
+  // The new point goes after the existing points close to the ideal one.
+  std::size_t at = 0;
+  while (at < candidates.size() && candidates[at].Distance < 0.6 * r)
+  {
+    ++at;
+  }
+  candidates.insert(candidates.begin() + static_cast<std::ptrdiff_t>(at), { -1, 0.0 });
+
+  // F8: the first valid candidate.
+  vtkRemeshHostPoint projected;
+  bool projectedValid = false;
+  for (const Candidate& candidate : candidates)
+  {
+    if (candidate.Point >= 0)
+    {
+      if (this->Valid(
+            s.A, s.B, candidate.Point, this->Locals[candidate.Point].X, n, t, d, m, r, level, side))
+      {
+        ++this->Stats.ExistingPoints;
+        this->Accept(side, candidate.Point);
+        return true;
+      }
+      continue;
+    }
+    projected = this->Locator.Project(&ideal.x, mid.Face);
+    const Vec x(projected.X);
+    // The projection must stay on the left of the side and near the ideal point.
+    projectedValid = (x - m).Dot(d) > 0.0 && (x - ideal).Norm() < 0.75 * r;
+    if (projectedValid && this->Valid(s.A, s.B, -1, x, n, t, d, m, r, level, side))
+    {
+      this->Accept(side, this->NewPoint(projected));
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void Front::Advance()
+{
+  const double penalty = 1e6 * this->Cell;
+  while (!this->Heap.empty())
+  {
+    const Entry top = this->Heap.top();
+    this->Heap.pop();
+    Side& s = this->Sides[top.second];
+    if (!s.Alive || s.Priority != top.first)
+    {
+      continue; // dead or re-queued
+    }
+    if (this->TrySide(top.second))
+    {
+      continue;
+    }
+    Side& failed = this->Sides[top.second];
+    ++failed.Failures;
+    ++this->Stats.Retries;
+    if (failed.Failures < Levels)
+    {
+      failed.Priority += penalty;
+      this->Push(top.second);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string Front::CloseHoles()
+{
+  // Chain the live sides into loops (each point has one outgoing side when
+  // the front is clean; otherwise take the first).
+  std::unordered_map<int, std::vector<int>> outgoing;
+  for (const auto& entry : this->SideLookup)
+  {
+    outgoing[this->Sides[entry.second].A].push_back(entry.second);
+  }
+  std::vector<int> order;
+  for (const auto& entry : this->SideLookup)
+  {
+    order.push_back(entry.second);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<char> used(this->Sides.size(), 0);
+  vtkIdType open = 0;
+  for (int start : order)
+  {
+    if (used[start])
+    {
+      continue;
+    }
+    std::vector<int> loop; // local points
+    int side = start;
+    bool closed = false;
+    while (!used[side])
+    {
+      used[side] = 1;
+      loop.push_back(this->Sides[side].A);
+      const int next = this->Sides[side].B;
+      if (next == this->Sides[start].A)
+      {
+        closed = true;
+        break;
+      }
+      auto it = outgoing.find(next);
+      if (it == outgoing.end())
+      {
+        break;
+      }
+      int chosen = -1;
+      for (int candidate : it->second)
+      {
+        chosen = (!used[candidate] && chosen < 0) ? candidate : chosen;
+      }
+      if (chosen < 0)
+      {
+        break;
+      }
+      side = chosen;
+    }
+    if (!closed || loop.size() < 3)
+    {
+      open += static_cast<vtkIdType>(loop.size());
+      continue;
+    }
+    // Ear clipping in the loop's tangent plane (average point normal).
+    Vec n(0, 0, 0), centre(0, 0, 0);
+    for (int p : loop)
+    {
+      n = n + this->Locals[p].Normal;
+      centre = centre + this->Locals[p].X;
+    }
+    n = n.Unit();
+    centre = centre * (1.0 / static_cast<double>(loop.size()));
+    Vec u = (std::fabs(n.x) < 0.9 ? Vec(1, 0, 0) : Vec(0, 1, 0)).Cross(n).Unit();
+    const Vec v = n.Cross(u);
+    auto to2D = [&](int p)
+    {
+      const Vec e = this->Locals[p].X - centre;
+      return P2{ e.Dot(u), e.Dot(v) };
+    };
+    while (loop.size() > 3)
+    {
+      std::size_t bestEar = loop.size();
+      double bestAngle = -1.0;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+      {
+        const int p = loop[(i + loop.size() - 1) % loop.size()], q = loop[i],
+                  w = loop[(i + 1) % loop.size()];
+        const P2 p2 = to2D(p), q2 = to2D(q), w2 = to2D(w);
+        if (Orient(p2, q2, w2) <= 0.0)
+        {
+          continue; // reflex or flat
+        }
+        bool empty = true;
+        for (int o : loop)
+        {
+          if (o == p || o == q || o == w)
+          {
+            continue;
+          }
+          const P2 o2 = to2D(o);
+          empty = empty && !(Orient(p2, q2, o2) > 0.0 && Orient(q2, w2, o2) > 0.0 &&
+                             Orient(w2, p2, o2) > 0.0);
+        }
+        if (!empty)
+        {
+          continue;
+        }
+        double smallest, largest;
+        Angles(this->Locals[p].X, this->Locals[q].X, this->Locals[w].X, smallest, largest);
+        if (smallest > bestAngle)
+        {
+          bestAngle = smallest;
+          bestEar = i;
+        }
+      }
+      if (bestEar == loop.size())
+      {
+        break;
+      }
+      const std::size_t i = bestEar;
+      const int p = loop[(i + loop.size() - 1) % loop.size()], q = loop[i],
+                w = loop[(i + 1) % loop.size()];
+      // The loop runs with the hole on its left: (p, q, w) keeps that orientation.
+      this->Triangles.insert(this->Triangles.end(),
+        { this->Locals[p].Global, this->Locals[q].Global, this->Locals[w].Global });
+      ++this->Stats.Triangles;
+      ++this->Stats.EarClipped;
+      loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    if (loop.size() == 3)
+    {
+      this->Triangles.insert(this->Triangles.end(),
+        { this->Locals[loop[0]].Global,
+          this->Locals[loop[1]].Global,
+          this->Locals[loop[2]].Global });
+      ++this->Stats.Triangles;
+      ++this->Stats.EarClipped;
+    }
+    else
+    {
+      open += static_cast<vtkIdType>(loop.size());
+    }
+  }
+  for (int side : order)
+  {
+    this->KillSide(side);
+  }
+  return open > 0 ? std::to_string(open) + " front side(s) could not be closed" : std::string();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
+  const vtkRemeshSizingField& size,
+  const std::vector<std::array<vtkIdType, 2>>& front,
+  vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles,
+  Counts& counts) const
+{
+  Front state(locator, size, points, triangles, counts, *this);
+  if (front.empty())
+  {
+    if (!state.Seed())
+    {
+      return { false, "the patch has no faces" };
+    }
+  }
+  for (const auto& side : front)
+  {
+    state.AddSide(side[0], side[1]);
+  }
+  state.Advance();
+  const std::string problem = state.CloseHoles();
+  if (!problem.empty())
+  {
+    return { false, problem };
+  }
+  return {};
+}

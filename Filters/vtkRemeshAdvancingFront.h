@@ -1,0 +1,64 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshAdvancingFront
+ * @brief triangulates one patch by an advancing front on the host (paper §3-4).
+ *
+ * Consumes a patch's locator (projection onto its host faces), the sizing
+ * field and the initial front (the discretised boundary loops as directed
+ * sides with the patch on their left; empty for a closed patch, which is
+ * then seeded with one triangle on its largest face). Appends new interior
+ * points to the vtkRemeshMeshPoints and the patch's triangles to `triangles`.
+ *
+ * Each step takes the shortest side (failed sides wait behind all others),
+ * builds a tangent frame from the host normal at its midpoint, places the
+ * best point at the desired size, prefers an existing front point near it,
+ * and accepts the first candidate whose triangle is well shaped, does not
+ * cross the front and holds no front point, all checked in 2D in the tangent
+ * plane (§4.1). Front points and sides are filtered by their normals and by
+ * their distance from the tangent plane (§4.2-4.3), so the other side of a
+ * thin part or a fold does not interfere. New points are projected onto the
+ * patch (never another patch). A side that fails is retried later with
+ * relaxed criteria; holes the front leaves are closed by ear clipping in
+ * their own tangent plane.
+ */
+#ifndef vtkRemeshAdvancingFront_h
+#define vtkRemeshAdvancingFront_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for the structs
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkRemeshHostLocator;
+class vtkRemeshSizingField;
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshAdvancingFront
+{
+public:
+  /// Counts of one run.
+  struct Counts
+  {
+    vtkIdType Triangles = 0;
+    vtkIdType NewPoints = 0;
+    vtkIdType ExistingPoints = 0; ///< triangles closed onto an existing front point
+    vtkIdType Retries = 0;        ///< sides that failed once and were tried again
+    vtkIdType EarClipped = 0;     ///< triangles made by the final hole closing
+  };
+
+  /// Smallest angle (degrees) of a new triangle on the first try of a side.
+  double MinimumAngle = 30.0;
+  /// Patch id stored as the owner of new points.
+  vtkIdType Patch = 0;
+
+  vtkRemeshStatus Execute(vtkRemeshHostLocator& locator,
+    const vtkRemeshSizingField& size,
+    const std::vector<std::array<vtkIdType, 2>>& front,
+    vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    Counts& counts) const;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshAdvancingFront.h

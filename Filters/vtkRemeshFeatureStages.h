@@ -1,0 +1,55 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshFeatureStages
+ * @brief the feature-recovery stages in order: prepare, host, features, patches.
+ *
+ * Runs vtkRemeshHostPreparation, vtkRemeshHostSurface, vtkRemeshFeatureDetection
+ * and vtkRemeshPatchRecovery on a vtkPolyData (paper §2) and keeps their
+ * products, the seconds each took, and the warnings a filter should show.
+ * Shared by vtkSurfaceFeatureRecovery and vtkDiscreteSurfaceRemesher so both
+ * treat the input the same way. Silent: problems come back as text.
+ */
+#ifndef vtkRemeshFeatureStages_h
+#define vtkRemeshFeatureStages_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshHostSurface.h"                    // for vtkRemeshHostSurface
+#include "vtkRemeshSurfaceOutput.h"                  // for StageTimes
+#include "vtkRemeshTypes.h"                          // for the structs
+
+#include <functional> // for std::function
+#include <string>     // for std::string
+#include <vector>     // for std::vector
+
+class vtkPolyData;
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshFeatureStages
+{
+public:
+  double FeatureAngle = 30.0;
+  double CornerAngle = 45.0;
+  bool DetectRidges = true;
+  bool MergePoints = true;
+  double RelativeMergeTolerance = 1e-6;
+  bool RepairOrientation = true;
+  std::string RegionArrayName;
+
+  // Products (valid when Execute returned an Ok status).
+  vtkRemeshPreparedSurface Prepared;
+  vtkRemeshHostSurface Host;
+  vtkRemeshFeatures Features;
+  vtkRemeshPatches Patches;
+  vtkRemeshSurfaceOutput::StageTimes Times;
+  std::vector<std::string> Warnings;
+  bool Aborted = false;
+
+  /// Runs the stages. `progress(fraction)` is called between stages (0..1)
+  /// and returns true to abort. A failed status names the problem.
+  vtkRemeshStatus Execute(vtkPolyData* input,
+    vtkPolyData* userLines,
+    const std::function<bool(double)>& progress);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshFeatureStages.h

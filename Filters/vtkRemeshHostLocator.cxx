@@ -1,0 +1,298 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * Host-face location (Löhner 1996, §5).
+ *
+ * The walk: at a face, project the point onto the face's plane and take its
+ * barycentric coordinates. If all are non-negative (within a tolerance) the
+ * face holds the point. Otherwise the most negative coordinate names the edge
+ * the point lies beyond; the walk crosses it when it is a smooth edge of the
+ * patch, and keeps the best (closest) face seen. A visited set stops cycles on
+ * folded surfaces. Where the walk cannot continue (a patch boundary, a ridge)
+ * the closest point of the best face is the answer, provided it lies within
+ * WalkAcceptance; else the octree over the patch (vtkCellLocator) answers,
+ * and brute force over the patch's faces is the last resort.
+ */
+#include "vtkRemeshHostLocator.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellLocator.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRemeshHostSurface.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+double Dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshHostLocator::vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
+  const std::vector<vtkIdType>& facePatch,
+  vtkIdType patch)
+  : Host(host)
+  , FacePatch(facePatch)
+  , Patch(patch)
+{
+  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
+  {
+    if (facePatch[f] == patch)
+    {
+      this->Faces.push_back(f);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshHostLocator::~vtkRemeshHostLocator() = default;
+
+//------------------------------------------------------------------------------
+const double* vtkRemeshHostLocator::FaceNormal(vtkIdType face) const
+{
+  return this->Host.GetFaceNormal(face);
+}
+
+//------------------------------------------------------------------------------
+void vtkRemeshHostLocator::Evaluate(vtkIdType face, const double bary[3], double x[3]) const
+{
+  const vtkIdType* t = this->Host.Triangles.data() + 3 * face;
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = bary[0] * this->Host.GetPoint(t[0])[k] + bary[1] * this->Host.GetPoint(t[1])[k] +
+           bary[2] * this->Host.GetPoint(t[2])[k];
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkRemeshHostLocator::ClosestPointOnTriangle(const double p[3],
+  const double* a,
+  const double* b,
+  const double* c,
+  double closest[3],
+  double bary[3])
+{
+  // Ericson, Real-Time Collision Detection, 5.1.5: Voronoi regions of the
+  // vertices, then the edges, then the interior.
+  const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double ap[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  auto finish = [&](double u, double v, double w)
+  {
+    bary[0] = u;
+    bary[1] = v;
+    bary[2] = w;
+    double d2sum = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      closest[k] = u * a[k] + v * b[k] + w * c[k];
+      d2sum += (p[k] - closest[k]) * (p[k] - closest[k]);
+    }
+    return std::sqrt(d2sum);
+  };
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return finish(1, 0, 0);
+  }
+  const double bp[3] = { p[0] - b[0], p[1] - b[1], p[2] - b[2] };
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return finish(0, 1, 0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double v = d1 / (d1 - d3);
+    return finish(1 - v, v, 0);
+  }
+  const double cp[3] = { p[0] - c[0], p[1] - c[1], p[2] - c[2] };
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return finish(0, 0, 1);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double w = d2 / (d2 - d6);
+    return finish(1 - w, 0, w);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return finish(0, 1 - w, w);
+  }
+  const double sum = va + vb + vc;
+  if (!(std::fabs(sum) > 0.0))
+  {
+    return finish(1, 0, 0); // degenerate face: its first corner
+  }
+  const double v = vb / sum, w = vc / sum;
+  return finish(1 - v - w, v, w);
+}
+
+//------------------------------------------------------------------------------
+bool vtkRemeshHostLocator::Walk(const double x[3], vtkIdType start, vtkRemeshHostPoint& best) const
+{
+  const auto& host = this->Host;
+  vtkIdType face = start;
+  best.Distance = VTK_DOUBLE_MAX;
+  vtkIdType previous[4] = { -1, -1, -1, -1 };
+  for (int step = 0; step < 256; ++step)
+  {
+    const vtkIdType* t = host.Triangles.data() + 3 * face;
+    const double* a = host.GetPoint(t[0]);
+    const double* b = host.GetPoint(t[1]);
+    const double* c = host.GetPoint(t[2]);
+    vtkRemeshHostPoint here;
+    here.Face = face;
+    here.Distance = ClosestPointOnTriangle(x, a, b, c, here.X, here.Bary);
+    if (here.Distance < best.Distance)
+    {
+      best = here;
+    }
+    // Barycentric coordinates of the projection onto the face's plane.
+    const double* n = host.GetFaceNormal(face);
+    double planar[3];
+    const double twiceArea = 2.0 * host.FaceAreas[face];
+    if (!(twiceArea > 0.0))
+    {
+      return true; // a degenerate face: keep the best found so far
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* p = host.GetPoint(t[(k + 1) % 3]);
+      const double* q = host.GetPoint(t[(k + 2) % 3]);
+      const double u[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+      const double v[3] = { q[0] - x[0], q[1] - x[1], q[2] - x[2] };
+      const double cross[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+      };
+      planar[k] = Dot(cross, n) / twiceArea;
+    }
+    int worst = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      worst = planar[k] < planar[worst] ? k : worst;
+    }
+    if (planar[worst] >= -1e-9)
+    {
+      return true; // inside this face
+    }
+    // Beyond the edge opposite corner `worst`: edge (worst + 1) joins corners
+    // worst + 1 and worst + 2.
+    const int local = (worst + 1) % 3;
+    const vtkIdType twin = host.Twins[3 * face + local];
+    if (twin < 0 || this->FacePatch[twin / 3] != this->Patch)
+    {
+      return true; // a boundary of the patch: the best face holds the closest point
+    }
+    const vtkIdType next = twin / 3;
+    if (std::find(previous, previous + 4, next) != previous + 4)
+    {
+      return true; // cycling on a fold: the best face seen
+    }
+    previous[step % 4] = face;
+    face = next;
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkRemeshHostLocator::BuildOctree()
+{
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(this->Host.GetNumberOfPoints());
+  std::copy(this->Host.Points.begin(), this->Host.Points.end(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType f : this->Faces)
+  {
+    polys->InsertNextCell(3, this->Host.Triangles.data() + 3 * f);
+  }
+  vtkNew<vtkPolyData> patch;
+  patch->SetPoints(points);
+  patch->SetPolys(polys);
+  this->Octree = vtkSmartPointer<vtkCellLocator>::New();
+  this->Octree->SetDataSet(patch);
+  this->Octree->SetNumberOfCellsPerBucket(8);
+  this->Octree->BuildLocator();
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshHostPoint vtkRemeshHostLocator::Project(const double x[3], vtkIdType hint)
+{
+  vtkRemeshHostPoint result;
+  if (this->Faces.empty())
+  {
+    return result;
+  }
+  if (hint >= 0 && this->FacePatch[hint] == this->Patch && this->Walk(x, hint, result) &&
+      result.Distance <= this->WalkAcceptance)
+  {
+    ++this->QueryCounts.Walks;
+    return result;
+  }
+  if (!this->Octree)
+  {
+    this->BuildOctree();
+  }
+  double closest[3], distance2 = 0.0;
+  vtkIdType cell = -1;
+  int subId = 0;
+  vtkNew<vtkGenericCell> scratch;
+  this->Octree->FindClosestPoint(x, closest, scratch, cell, subId, distance2);
+  vtkRemeshHostPoint found;
+  if (cell >= 0 && cell < static_cast<vtkIdType>(this->Faces.size()))
+  {
+    ++this->QueryCounts.Octree;
+    found.Face = this->Faces[cell];
+  }
+  else
+  {
+    ++this->QueryCounts.BruteForce;
+    double bestDistance = VTK_DOUBLE_MAX;
+    for (vtkIdType f : this->Faces)
+    {
+      const vtkIdType* t = this->Host.Triangles.data() + 3 * f;
+      double bary[3];
+      const double d = ClosestPointOnTriangle(x,
+        this->Host.GetPoint(t[0]),
+        this->Host.GetPoint(t[1]),
+        this->Host.GetPoint(t[2]),
+        closest,
+        bary);
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        found.Face = f;
+      }
+    }
+  }
+  const vtkIdType* t = this->Host.Triangles.data() + 3 * found.Face;
+  found.Distance = ClosestPointOnTriangle(x,
+    this->Host.GetPoint(t[0]),
+    this->Host.GetPoint(t[1]),
+    this->Host.GetPoint(t[2]),
+    found.X,
+    found.Bary);
+  // The walk may have found a closer point than the octree (equal distances).
+  if (result.Face >= 0 && result.Distance < found.Distance)
+  {
+    return result;
+  }
+  return found;
+}

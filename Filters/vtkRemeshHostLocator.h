@@ -1,0 +1,98 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshHostLocator
+ * @brief host-face location and projection onto one patch (paper §5).
+ *
+ * For a point in space it finds the closest point on the host faces of one
+ * patch, the face that holds it and its barycentric coordinates. It never
+ * leaves the patch, so a point near a ridge is projected onto its own side.
+ *
+ * The search is the paper's cascade: a neighbour-to-neighbour walk from a hint
+ * face (the previous host), across smooth edges only, towards the face whose
+ * plane holds the point inside its edges; if the walk ends farther than
+ * `WalkAcceptance` from the patch, or stalls, a vtkCellLocator (octree) over
+ * the patch's faces, built on first use; brute force over the patch's faces
+ * only when neither answers. Counts of each kind are kept.
+ *
+ * Cost: a walk is a few steps when the hint is close; the octree is built
+ * once per patch in O(n log n).
+ */
+#ifndef vtkRemeshHostLocator_h
+#define vtkRemeshHostLocator_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for vtkIdType
+#include "vtkSmartPointer.h"                         // for the octree
+
+#include <vector> // for std::vector
+
+class vtkCellLocator;
+class vtkRemeshHostSurface;
+
+/// Where a point lands on the host.
+struct vtkRemeshHostPoint
+{
+  vtkIdType Face = -1;
+  double Bary[3] = { 0, 0, 0 }; ///< weights of the face's corners 0, 1, 2
+  double X[3] = { 0, 0, 0 };    ///< the projected point
+  double Distance = 0.0;        ///< from the query point to X
+};
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshHostLocator
+{
+public:
+  /// Counts of how queries were answered.
+  struct Counts
+  {
+    vtkIdType Walks = 0;
+    vtkIdType Octree = 0;
+    vtkIdType BruteForce = 0;
+  };
+
+  /// Locator over the faces of `patch`; `host` and `facePatch` must outlive it.
+  vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
+    const std::vector<vtkIdType>& facePatch,
+    vtkIdType patch);
+  ~vtkRemeshHostLocator();
+  vtkRemeshHostLocator(const vtkRemeshHostLocator&) = delete;
+  vtkRemeshHostLocator& operator=(const vtkRemeshHostLocator&) = delete;
+
+  /// A walk that ends farther than this from the patch is not trusted.
+  double WalkAcceptance = 0.0;
+
+  /// Closest point of the patch to `x`; `hint` is a face of the patch or -1.
+  vtkRemeshHostPoint Project(const double x[3], vtkIdType hint);
+
+  /// The unit normal of a host face.
+  const double* FaceNormal(vtkIdType face) const;
+
+  /// The point at barycentric coordinates `bary` of `face`.
+  void Evaluate(vtkIdType face, const double bary[3], double x[3]) const;
+
+  /// Closest point of one triangle to `x`, with barycentric coordinates.
+  static double ClosestPointOnTriangle(const double x[3],
+    const double* a,
+    const double* b,
+    const double* c,
+    double closest[3],
+    double bary[3]);
+
+  const Counts& GetCounts() const { return this->QueryCounts; }
+  vtkIdType GetPatch() const { return this->Patch; }
+  const std::vector<vtkIdType>& GetFaces() const { return this->Faces; }
+
+private:
+  bool Walk(const double x[3], vtkIdType start, vtkRemeshHostPoint& result) const;
+  void BuildOctree();
+
+  const vtkRemeshHostSurface& Host;
+  const std::vector<vtkIdType>& FacePatch;
+  vtkIdType Patch;
+  std::vector<vtkIdType> Faces; ///< the patch's host faces (octree cell -> host face)
+  vtkSmartPointer<vtkCellLocator> Octree;
+  Counts QueryCounts;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshHostLocator.h

@@ -1,0 +1,39 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshLineDiscretization
+ * @brief new points along every discrete line, spaced by the desired size.
+ *
+ * Consumes the host, its features and patches and a sizing field; appends to
+ * a vtkRemeshMeshPoints one point per corner that a line ends at (its host
+ * position, kept exactly) and the inner points of every line, at equal steps
+ * of the integral of 1/h along the line's arc length. Each line gets at least
+ * one segment (closed lines three), and every patch boundary loop at least
+ * three, so no loop degenerates. The points are shared by every patch that a
+ * line bounds, which makes the result conforming (paper §3: the lines are
+ * meshed first and form the initial front).
+ *
+ * Each point records a host face and barycentric coordinates on the host edge
+ * it lies on (for data transfer).
+ */
+#ifndef vtkRemeshLineDiscretization_h
+#define vtkRemeshLineDiscretization_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for the structs
+
+class vtkRemeshHostSurface;
+class vtkRemeshSizingField;
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshLineDiscretization
+{
+public:
+  vtkRemeshLinePoints Execute(const vtkRemeshHostSurface& host,
+    const vtkRemeshFeatures& features,
+    const vtkRemeshPatches& patches,
+    const vtkRemeshSizingField& size,
+    vtkRemeshMeshPoints& points) const;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshLineDiscretization.h
