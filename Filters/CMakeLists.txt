@@ -1,8 +1,10 @@
 set(classes
+  vtkDiscreteSurfaceRemesher
   vtkSurfaceFeatureRecovery)
 
 set(private_classes
   vtkRemeshAdvancingFront
+  vtkRemeshAssembly
   vtkRemeshFeatureDetection
   vtkRemeshFeatureStages
   vtkRemeshHostPreparation

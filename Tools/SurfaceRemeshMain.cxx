@@ -16,6 +16,7 @@
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkDiscreteSurfaceRemesher.h"
 #include "vtkSurfaceFeatureRecovery.h"
 #include "vtkTimerLog.h"
 #include "vtkVersion.h"
@@ -335,11 +336,15 @@ int main(int argc, char* argv[])
   {
     vtkSMPTools::Initialize(options.Threads);
   }
-  if (!options.FeaturesOnly)
+  if (!options.FeaturesOnly && options.Recovery != "none")
   {
-    Fail("remeshing is not available in this version yet (the advancing-front remesher is "
-         "still being built); use --features-only to write the prepared surface with its "
-         "PatchId array and --lines for the recovered lines");
+    Fail("--recovery " + options.Recovery +
+      " is not available in this version yet (only 'none': points stay on the input's "
+      "triangles)");
+  }
+  if (!options.FeaturesOnly && !options.FeatureEdges.empty())
+  {
+    Fail("--feature-edges is only used with --features-only in this version");
   }
 
   // Read.
@@ -392,15 +397,46 @@ int main(int argc, char* argv[])
   {
     recovery->AddObserver(vtkCommand::ProgressEvent, progress);
   }
-  recovery->Update();
-  PrintWarnings(options);
+  if (options.FeaturesOnly)
+  {
+    recovery->Update();
+    PrintWarnings(options);
+  }
+  vtkSmartPointer<vtkPolyData> surface = recovery->GetOutput(0);
+  vtkPolyData* lines = recovery->GetOutput(1);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  if (!options.FeaturesOnly)
+  {
+    remesher->SetInputData(input);
+    remesher->SetFeatureAngle(options.FeatureAngle);
+    remesher->SetCornerAngle(options.CornerAngle);
+    if (!options.RegionArray.empty())
+    {
+      remesher->SetRegionArrayName(options.RegionArray.c_str());
+    }
+    if (options.EdgeLength > 0.0)
+    {
+      remesher->SetTargetEdgeLength(options.EdgeLength);
+    }
+    else if (options.RelativeEdgeLength > 0.0)
+    {
+      remesher->SetRelativeEdgeLength(options.RelativeEdgeLength);
+    }
+    bar.Label = "remesh";
+    if (!options.Quiet && isatty(2))
+    {
+      remesher->AddObserver(vtkCommand::ProgressEvent, progress);
+    }
+    remesher->Update();
+    PrintWarnings(options);
+    surface = remesher->GetOutput();
+  }
   timer->StopTimer();
   const double filterSeconds = timer->GetElapsedTime();
-  vtkPolyData* surface = recovery->GetOutput(0);
-  vtkPolyData* lines = recovery->GetOutput(1);
   if (surface->GetNumberOfCells() == 0)
   {
-    Fail("'" + options.Input + "': feature recovery produced no surface");
+    Fail("'" + options.Input + "': " +
+      (options.FeaturesOnly ? "feature recovery" : "remeshing") + " produced no surface");
   }
 
   // Write.
@@ -409,7 +445,8 @@ int main(int argc, char* argv[])
   {
     Fail(error);
   }
-  if (!options.Lines.empty() && !surface_remesh::WriteSurface(options.Lines, lines, error))
+  if (!options.Lines.empty() && options.FeaturesOnly &&
+    !surface_remesh::WriteSurface(options.Lines, lines, error))
   {
     Fail(error);
   }
@@ -462,7 +499,28 @@ int main(int argc, char* argv[])
     report.Set("output", "file", options.Output);
     report.Set("output", "points", static_cast<double>(surface->GetNumberOfPoints()));
     report.Set("output", "triangles", static_cast<double>(surface->GetNumberOfPolys()));
-    report.Set("output", "kind", "prepared surface (features only)");
+    report.Set("output", "kind",
+      options.FeaturesOnly ? "prepared surface (features only)" : "advancing-front mesh");
+    if (!options.FeaturesOnly)
+    {
+      report.Set("quality", "target_edge_length", count("TargetEdgeLength"));
+      report.Set("quality", "mean_quality", count("MeanQuality"));
+      report.Set("quality", "minimum_quality", count("MinimumQuality"));
+      report.Set("quality", "low_quality_fraction", count("LowQualityFraction"));
+      report.Set("quality", "minimum_angle", count("MinimumAngle"));
+      report.Set("quality", "maximum_angle", count("MaximumAngle"));
+      report.Set("quality", "edges_in_band", count("EdgesInBand"));
+      report.Set("mesh", "new_points", count("FrontNewPoints"));
+      report.Set("mesh", "existing_points", count("FrontExistingPoints"));
+      report.Set("mesh", "retries", count("FrontRetries"));
+      report.Set("mesh", "ear_clipped", count("FrontEarClipped"));
+      report.Set("mesh", "locator_walks", count("LocatorWalks"));
+      report.Set("mesh", "locator_octree", count("LocatorOctree"));
+      report.Set("mesh", "locator_brute_force", count("LocatorBruteForce"));
+      report.Set("timings_s", "lines", count("TimeLines"));
+      report.Set("timings_s", "mesh", count("TimeFront"));
+      report.Set("timings_s", "assembly", count("TimeAssembly"));
+    }
     report.Set("timings_s", "read", readSeconds);
     report.Set("timings_s", "prepare", count("TimePrepare") + count("TimeHost"));
     report.Set(

@@ -1,0 +1,243 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkDiscreteSurfaceRemesher.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkRemeshAdvancingFront.h"
+#include "vtkRemeshAssembly.h"
+#include "vtkRemeshFeatureStages.h"
+#include "vtkRemeshHostLocator.h"
+#include "vtkRemeshLineDiscretization.h"
+#include "vtkRemeshSizingField.h"
+#include "vtkTimerLog.h"
+#include "vtkVersionMacros.h"
+
+#include <cmath>
+#include <memory>
+
+vtkStandardNewMacro(vtkDiscreteSurfaceRemesher);
+
+namespace
+{
+void AddValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  fieldData->AddArray(array);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkDiscreteSurfaceRemesher::vtkDiscreteSurfaceRemesher() = default;
+
+//------------------------------------------------------------------------------
+vtkDiscreteSurfaceRemesher::~vtkDiscreteSurfaceRemesher()
+{
+  this->SetRegionArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDiscreteSurfaceRemesher::ReportProgress(double fraction)
+{
+  this->UpdateProgress(fraction);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+  return this->CheckAbort();
+#else
+  return this->GetAbortExecute() != 0;
+#endif
+}
+
+//------------------------------------------------------------------------------
+int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    return 1; // empty in, empty out
+  }
+  vtkNew<vtkTimerLog> timer;
+
+  // 1. Feature recovery (§2): host, ridges, corners, lines, patches.
+  vtkRemeshFeatureStages stages;
+  stages.FeatureAngle = this->FeatureAngle;
+  stages.CornerAngle = this->CornerAngle;
+  stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
+  const vtkRemeshStatus status = stages.Execute(
+    input, nullptr, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });
+  for (const auto& warning : stages.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  if (!status.Ok)
+  {
+    vtkErrorMacro("Cannot remesh: " << status.Message << ".");
+    return 0;
+  }
+  if (stages.Aborted)
+  {
+    return 1;
+  }
+  const auto& host = stages.Host;
+  const auto& patches = stages.Patches;
+
+  // The desired size: uniform for now, from the bounds when not given.
+  const auto& b = host.Bounds;
+  const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+    (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  vtkRemeshSizingField size;
+  size.TargetSize =
+    this->TargetEdgeLength > 0.0 ? this->TargetEdgeLength : this->RelativeEdgeLength * diagonal;
+  size.MinimumSize = this->MinimumEdgeLength;
+  size.MaximumSize = this->MaximumEdgeLength > 0.0 ? this->MaximumEdgeLength : VTK_DOUBLE_MAX;
+  const double h = size.Size(nullptr);
+  if (!(h > 0.0) || !std::isfinite(h))
+  {
+    vtkErrorMacro("Cannot remesh: the target edge length " << h << " is not positive.");
+    return 0;
+  }
+
+  // 2. Lines first: their points are shared by the patches on both sides.
+  timer->StartTimer();
+  vtkRemeshMeshPoints points;
+  const vtkRemeshLinePoints linePoints =
+    vtkRemeshLineDiscretization().Execute(host, stages.Features, patches, size, points);
+  timer->StopTimer();
+  const double lineSeconds = timer->GetElapsedTime();
+
+  // 3. An advancing front per patch, from its discretised boundary loops.
+  timer->StartTimer();
+  std::vector<vtkIdType> triangles, trianglePatch, triangleHost;
+  vtkRemeshAdvancingFront::Counts frontCounts;
+  vtkRemeshHostLocator::Counts locatorCounts;
+  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
+  {
+    vtkRemeshHostLocator locator(host, patches.FacePatch, patch);
+    locator.WalkAcceptance = 0.5 * h;
+    std::vector<std::array<vtkIdType, 2>> front;
+    for (const auto& loop : patches.Loops[patch])
+    {
+      for (const auto& use : loop)
+      {
+        const auto& ids = linePoints.Points[use.Line];
+        for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+        {
+          if (use.Reversed)
+          {
+            front.push_back({ { ids[ids.size() - 1 - i], ids[ids.size() - 2 - i] } });
+          }
+          else
+          {
+            front.push_back({ { ids[i], ids[i + 1] } });
+          }
+        }
+      }
+    }
+    vtkRemeshAdvancingFront advancing;
+    advancing.MinimumAngle = this->MinimumAngle;
+    advancing.Patch = patch;
+    const std::size_t first = triangles.size() / 3;
+    const vtkRemeshStatus result =
+      advancing.Execute(locator, size, front, points, triangles, frontCounts);
+    if (!result.Ok)
+    {
+      vtkErrorMacro("Cannot remesh patch " << patch << " (" << locator.GetFaces().size()
+                                           << " host faces): " << result.Message << ".");
+      return 0;
+    }
+    // The host face under each new triangle (for its cell data).
+    for (std::size_t t = first; t < triangles.size() / 3; ++t)
+    {
+      double centroid[3] = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* x = points.GetPoint(triangles[3 * t + k]);
+        for (int c = 0; c < 3; ++c)
+        {
+          centroid[c] += x[c] / 3.0;
+        }
+      }
+      trianglePatch.push_back(patch);
+      triangleHost.push_back(locator.Project(centroid, points.HostFace[triangles[3 * t]]).Face);
+    }
+    locatorCounts.Walks += locator.GetCounts().Walks;
+    locatorCounts.Octree += locator.GetCounts().Octree;
+    locatorCounts.BruteForce += locator.GetCounts().BruteForce;
+    if (this->ReportProgress(0.15 + 0.8 * (patch + 1.0) / patches.NumberOfPatches))
+    {
+      return 1;
+    }
+  }
+  timer->StopTimer();
+  const double frontSeconds = timer->GetElapsedTime();
+
+  // 4. Assembly: points, triangles, data interpolated from the host.
+  timer->StartTimer();
+  vtkRemeshAssembly assembly;
+  assembly.PointsDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION ||
+    (this->OutputPointsPrecision == vtkAlgorithm::DEFAULT_PRECISION &&
+      input->GetPoints()->GetDataType() == VTK_DOUBLE);
+  assembly.GeneratePatchIds = this->GeneratePatchIds;
+  assembly.GenerateHostFaceIds = this->GenerateHostFaceIds;
+  assembly.Execute(input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost,
+    output);
+  const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h);
+  timer->StopTimer();
+
+  vtkFieldData* fieldData = output->GetFieldData();
+  vtkRemeshSurfaceOutput::WriteCounts(
+    stages.Prepared, host, stages.Features, patches, fieldData);
+  vtkRemeshSurfaceOutput::WriteTimes(stages.Times, fieldData);
+  const std::pair<const char*, double> values[] = {
+    { "TargetEdgeLength", h },
+    { "MeanQuality", quality.MeanQuality },
+    { "MinimumQuality", quality.MinimumQuality },
+    { "LowQualityFraction", quality.LowQualityFraction },
+    { "MinimumAngle", quality.MinimumAngle },
+    { "MaximumAngle", quality.MaximumAngle },
+    { "EdgesInBand", quality.EdgesInBand },
+    { "FrontNewPoints", static_cast<double>(frontCounts.NewPoints) },
+    { "FrontExistingPoints", static_cast<double>(frontCounts.ExistingPoints) },
+    { "FrontRetries", static_cast<double>(frontCounts.Retries) },
+    { "FrontEarClipped", static_cast<double>(frontCounts.EarClipped) },
+    { "LocatorWalks", static_cast<double>(locatorCounts.Walks) },
+    { "LocatorOctree", static_cast<double>(locatorCounts.Octree) },
+    { "LocatorBruteForce", static_cast<double>(locatorCounts.BruteForce) },
+    { "TimeLines", lineSeconds },
+    { "TimeFront", frontSeconds },
+    { "TimeAssembly", timer->GetElapsedTime() },
+  };
+  for (const auto& value : values)
+  {
+    AddValue(fieldData, value.first, value.second);
+  }
+  this->ReportProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "RelativeEdgeLength: " << this->RelativeEdgeLength << "\n";
+  os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
+  os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "RegionArrayName: "
+     << (this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "GeneratePatchIds: " << (this->GeneratePatchIds ? "On" : "Off") << "\n";
+  os << indent << "GenerateHostFaceIds: " << (this->GenerateHostFaceIds ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,156 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkDiscreteSurfaceRemesher
+ * @brief regrids a triangulated surface with an advancing front on the host.
+ *
+ * vtkDiscreteSurfaceRemesher makes a new triangulation of a surface that is
+ * only known as triangles, after R. Löhner, Regridding surface
+ * triangulations, J. Comput. Phys. 126 (1996). The stages, in order:
+ *
+ * 1. feature recovery (as vtkSurfaceFeatureRecovery): the input prepared as a
+ *    host triangulation, ridges, boundary, non-manifold, region and user
+ *    lines, corners, and patches by flood fill;
+ * 2. line discretisation: points along every line at the desired size, corners
+ *    kept exactly, shared by every patch that a line bounds;
+ * 3. an advancing front per patch, started from its discretised boundary (a
+ *    closed patch is seeded with one triangle): best point from the desired
+ *    size and the host normal, an existing nearby point preferred, crossing
+ *    checks in the tangent plane, every new point projected onto its own
+ *    patch of the host;
+ * 4. assembly: the output points carry their host face and barycentric
+ *    coordinates, so the input's point data is interpolated onto them and its
+ *    cell data copied from the host face under each new triangle.
+ *
+ * Ridges, corners, boundaries and region borders are kept; the new points lie
+ * on the input triangles (no smoothing of the input's facets). Output arrays:
+ * cell `PatchId` (GeneratePatchIds), cell `HostFaceId` and point `HostFaceId`
+ * and `HostBarycentric` (GenerateHostFaceIds), the input's point and cell
+ * data. Field data carries the counts and the quality of the result
+ * (`MeanQuality`, `MinimumAngle`, `MaximumAngle`, `LowQualityFraction`, ...).
+ *
+ * @warning A patch that the front cannot close is an error naming the patch,
+ * and the output is left empty. Cost grows with the number of new triangles;
+ * the host locator walks from face to face and falls back to an octree.
+ *
+ * @sa vtkSurfaceFeatureRecovery vtkFeatureEdges vtkCellLocator
+ */
+#ifndef vtkDiscreteSurfaceRemesher_h
+#define vtkDiscreteSurfaceRemesher_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkDiscreteSurfaceRemesher : public vtkPolyDataAlgorithm
+{
+public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
+  static vtkDiscreteSurfaceRemesher* New();
+  vtkTypeMacro(vtkDiscreteSurfaceRemesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
+
+  ///@{
+  /**
+   * Target edge length of the new mesh, in the input's units. A value <= 0
+   * uses RelativeEdgeLength times the bounding-box diagonal. Default 0.
+   */
+  vtkSetMacro(TargetEdgeLength, double);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Target edge length as a fraction of the bounding-box diagonal, used when
+   * TargetEdgeLength <= 0. Range (0, 1]. Default 0.02 (diagonal / 50).
+   */
+  vtkSetClampMacro(RelativeEdgeLength, double, 1e-6, 1.0);
+  vtkGetMacro(RelativeEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Bounds of the edge length (absolute; 0 = no bound). Defaults 0.
+   */
+  vtkSetClampMacro(MinimumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumEdgeLength, double);
+  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Feature recovery: ridge angle and corner angle (degrees, [0, 180],
+   * defaults 30 and 45) and the name of an integer cell array whose borders
+   * are lines (default none). See vtkSurfaceFeatureRecovery.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkGetMacro(CornerAngle, double);
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Smallest angle (degrees) the front asks of a new triangle before it
+   * relaxes. Range [1, 60]. Default 30.
+   */
+  vtkSetClampMacro(MinimumAngle, double, 1.0, 60.0);
+  vtkGetMacro(MinimumAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Precision of the output points (vtkAlgorithm::DesiredOutputPrecision).
+   * Default DEFAULT_PRECISION (that of the input).
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Optional output arrays: cell `PatchId` (default on), and the host face
+   * and barycentric coordinates of every point plus the host face of every
+   * cell (`HostFaceId`, `HostBarycentric`; default off).
+   */
+  vtkSetMacro(GeneratePatchIds, bool);
+  vtkGetMacro(GeneratePatchIds, bool);
+  vtkBooleanMacro(GeneratePatchIds, bool);
+  vtkSetMacro(GenerateHostFaceIds, bool);
+  vtkGetMacro(GenerateHostFaceIds, bool);
+  vtkBooleanMacro(GenerateHostFaceIds, bool);
+  ///@}
+
+protected:
+  vtkDiscreteSurfaceRemesher();
+  ~vtkDiscreteSurfaceRemesher() override;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+private:
+  vtkDiscreteSurfaceRemesher(const vtkDiscreteSurfaceRemesher&) = delete;
+  void operator=(const vtkDiscreteSurfaceRemesher&) = delete;
+
+  bool ReportProgress(double fraction);
+
+  double TargetEdgeLength = 0.0;
+  double RelativeEdgeLength = 0.02;
+  double MinimumEdgeLength = 0.0;
+  double MaximumEdgeLength = 0.0;
+  double FeatureAngle = 30.0;
+  double CornerAngle = 45.0;
+  char* RegionArrayName = nullptr;
+  double MinimumAngle = 30.0;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+  bool GeneratePatchIds = true;
+  bool GenerateHostFaceIds = false;
+};
+
+#endif

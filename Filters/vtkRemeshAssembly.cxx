@@ -1,0 +1,187 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/*
+ * Assembly of the new mesh and surface-to-surface interpolation (§5).
+ *
+ * A new point lies at barycentric coordinates (w0, w1, w2) of a host face
+ * whose corners stand for input points i0, i1, i2: every point array is
+ * interpolated as w0 v(i0) + w1 v(i1) + w2 v(i2), which reproduces any field
+ * that is linear over the input's faces exactly. Cell arrays are copied from
+ * the input cell the triangle's host face came from.
+ */
+#include "vtkRemeshAssembly.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRemeshHostSurface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+//------------------------------------------------------------------------------
+void vtkRemeshAssembly::Execute(vtkPolyData* input, const vtkRemeshPreparedSurface& prepared,
+  const vtkRemeshHostSurface& host, const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& trianglePatch,
+  const std::vector<vtkIdType>& triangleHost, vtkPolyData* output) const
+{
+  const vtkIdType numberOfPoints = points.GetNumberOfPoints();
+  const vtkIdType numberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
+
+  vtkNew<vtkPoints> coordinates;
+  coordinates->SetDataType(this->PointsDouble ? VTK_DOUBLE : VTK_FLOAT);
+  coordinates->SetNumberOfPoints(numberOfPoints);
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    coordinates->SetPoint(p, points.GetPoint(p));
+  }
+  output->SetPoints(coordinates);
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(numberOfTriangles, 3 * numberOfTriangles);
+  for (vtkIdType t = 0; t < numberOfTriangles; ++t)
+  {
+    polys->InsertNextCell(3, triangles.data() + 3 * t);
+  }
+  output->SetPolys(polys);
+
+  // Point data: barycentric interpolation on the host face.
+  vtkPointData* inPoints = input->GetPointData();
+  if (inPoints->GetNumberOfArrays() > 0)
+  {
+    vtkPointData* outPoints = output->GetPointData();
+    outPoints->InterpolateAllocate(inPoints, numberOfPoints);
+    vtkNew<vtkIdList> ids;
+    ids->SetNumberOfIds(3);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      const vtkIdType face = points.HostFace[p];
+      double weights[3] = { points.Bary[3 * p], points.Bary[3 * p + 1], points.Bary[3 * p + 2] };
+      for (int k = 0; k < 3; ++k)
+      {
+        ids->SetId(k, prepared.PointToInputPoint[host.Triangles[3 * face + k]]);
+      }
+      outPoints->InterpolatePoint(inPoints, p, ids, weights);
+    }
+  }
+
+  // Cell data: from the input cell under each triangle.
+  vtkCellData* inCells = input->GetCellData();
+  if (inCells->GetNumberOfArrays() > 0)
+  {
+    vtkCellData* outCells = output->GetCellData();
+    outCells->CopyAllocate(inCells, numberOfTriangles);
+    for (vtkIdType t = 0; t < numberOfTriangles; ++t)
+    {
+      outCells->CopyData(inCells, prepared.FaceToInputCell[triangleHost[t]], t);
+    }
+  }
+
+  if (this->GeneratePatchIds)
+  {
+    vtkNew<vtkIntArray> patchIds;
+    patchIds->SetName("PatchId");
+    patchIds->SetNumberOfTuples(numberOfTriangles);
+    for (vtkIdType t = 0; t < numberOfTriangles; ++t)
+    {
+      patchIds->SetValue(t, static_cast<int>(trianglePatch[t]));
+    }
+    output->GetCellData()->AddArray(patchIds);
+  }
+  if (this->GenerateHostFaceIds)
+  {
+    vtkNew<vtkIdTypeArray> cellHost;
+    cellHost->SetName("HostFaceId");
+    cellHost->SetNumberOfTuples(numberOfTriangles);
+    std::copy(triangleHost.begin(), triangleHost.end(), cellHost->GetPointer(0));
+    output->GetCellData()->AddArray(cellHost);
+    vtkNew<vtkIdTypeArray> pointHost;
+    pointHost->SetName("HostFaceId");
+    pointHost->SetNumberOfTuples(numberOfPoints);
+    std::copy(points.HostFace.begin(), points.HostFace.end(), pointHost->GetPointer(0));
+    output->GetPointData()->AddArray(pointHost);
+    vtkNew<vtkDoubleArray> bary;
+    bary->SetName("HostBarycentric");
+    bary->SetNumberOfComponents(3);
+    bary->SetNumberOfTuples(numberOfPoints);
+    std::copy(points.Bary.begin(), points.Bary.end(), bary->GetPointer(0));
+    output->GetPointData()->AddArray(bary);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(
+  const vtkRemeshMeshPoints& points, const std::vector<vtkIdType>& triangles, double h)
+{
+  Quality quality;
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  quality.Triangles = n;
+  if (n == 0)
+  {
+    return quality;
+  }
+  double sum = 0.0;
+  quality.MinimumQuality = 1.0;
+  quality.MinimumAngle = 180.0;
+  vtkIdType low = 0;
+  std::map<std::pair<vtkIdType, vtkIdType>, double> edges;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    const double* x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = points.GetPoint(triangles[3 * t + k]);
+    }
+    double l2[3], u[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        u[k][c] = x[(k + 1) % 3][c] - x[k][c];
+      }
+      l2[k] = u[k][0] * u[k][0] + u[k][1] * u[k][1] + u[k][2] * u[k][2];
+      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      edges[{ std::min(a, b), std::max(a, b) }] = std::sqrt(l2[k]);
+    }
+    const double cross[3] = { u[0][1] * u[2][2] - u[0][2] * u[2][1],
+      u[0][2] * u[2][0] - u[0][0] * u[2][2], u[0][0] * u[2][1] - u[0][1] * u[2][0] };
+    const double area =
+      0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    const double denominator = l2[0] + l2[1] + l2[2];
+    const double q = denominator > 0.0 ? 4.0 * std::sqrt(3.0) * area / denominator : 0.0;
+    sum += q;
+    quality.MinimumQuality = std::min(quality.MinimumQuality, q);
+    low += q < 0.5 ? 1 : 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      // Angle at corner k between edges k (to k+1) and k+2 reversed (to k-1).
+      const double* e1 = u[k];
+      const double e2[3] = { -u[(k + 2) % 3][0], -u[(k + 2) % 3][1], -u[(k + 2) % 3][2] };
+      const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] };
+      const double angle = std::atan2(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]),
+                             e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]) *
+        180.0 / 3.14159265358979323846;
+      quality.MinimumAngle = std::min(quality.MinimumAngle, angle);
+      quality.MaximumAngle = std::max(quality.MaximumAngle, angle);
+    }
+  }
+  quality.MeanQuality = sum / static_cast<double>(n);
+  quality.LowQualityFraction = static_cast<double>(low) / static_cast<double>(n);
+  vtkIdType inBand = 0;
+  for (const auto& edge : edges)
+  {
+    inBand += (edge.second >= h / std::sqrt(2.0) && edge.second <= h * std::sqrt(2.0)) ? 1 : 0;
+  }
+  quality.EdgesInBand =
+    edges.empty() ? 0.0 : static_cast<double>(inBand) / static_cast<double>(edges.size());
+  return quality;
+}

@@ -1,0 +1,57 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkRemeshAssembly
+ * @brief the new mesh as a vtkPolyData, with the input's data carried over.
+ *
+ * Writes the points (at the requested precision) and triangles of all
+ * patches, interpolates every point array of the input at each new point
+ * from its host face and barycentric coordinates (surface-to-surface
+ * interpolation, paper §5), copies every cell array from the input cell
+ * under each triangle's host face, and adds PatchId / HostFaceId /
+ * HostBarycentric on request. It also measures the shape of the result.
+ */
+#ifndef vtkRemeshAssembly_h
+#define vtkRemeshAssembly_h
+
+#include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshTypes.h"                          // for the structs
+
+#include <vector> // for std::vector
+
+class vtkPolyData;
+class vtkRemeshHostSurface;
+
+class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshAssembly
+{
+public:
+  /// Shape of a triangulation.
+  struct Quality
+  {
+    vtkIdType Triangles = 0;
+    double MeanQuality = 0.0;        ///< mean of 4 sqrt(3) A / (l1^2 + l2^2 + l3^2)
+    double MinimumQuality = 0.0;
+    double LowQualityFraction = 0.0; ///< triangles with quality < 0.5
+    double MinimumAngle = 0.0;       ///< degrees
+    double MaximumAngle = 0.0;       ///< degrees
+    double EdgesInBand = 0.0;        ///< fraction of edges within [h / sqrt 2, h sqrt 2]
+  };
+
+  bool PointsDouble = true;
+  bool GeneratePatchIds = true;
+  bool GenerateHostFaceIds = false;
+
+  /// `triangles` has 3 ids per triangle, `trianglePatch` and `triangleHost`
+  /// one entry per triangle.
+  void Execute(vtkPolyData* input, const vtkRemeshPreparedSurface& prepared,
+    const vtkRemeshHostSurface& host, const vtkRemeshMeshPoints& points,
+    const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& trianglePatch,
+    const std::vector<vtkIdType>& triangleHost, vtkPolyData* output) const;
+
+  /// Shape measures of a triangulation; edges judged against size h.
+  static Quality Measure(
+    const vtkRemeshMeshPoints& points, const std::vector<vtkIdType>& triangles, double h);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRemeshAssembly.h
