@@ -142,12 +142,43 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         }
       }
     }
+    if (getenv("DSR_DEBUG"))
+    {
+      int good = 0;
+      for (const auto& side : front)
+      {
+        const double* a = points.GetPoint(side[0]);
+        const double* bb = points.GetPoint(side[1]);
+        double m[3], t[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          m[c] = 0.5 * (a[c] + bb[c]);
+          t[c] = bb[c] - a[c];
+        }
+        const vtkRemeshHostPoint where = locator.Project(m, -1);
+        const double* n = locator.FaceNormal(where.Face);
+        const double d[3] = { n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+          n[0] * t[1] - n[1] * t[0] };
+        const double third[3] = { 1.0 / 3, 1.0 / 3, 1.0 / 3 };
+        double c[3];
+        locator.Evaluate(where.Face, third, c);
+        good += ((c[0] - m[0]) * d[0] + (c[1] - m[1]) * d[1] + (c[2] - m[2]) * d[2]) > 0 ? 1 : 0;
+      }
+      fprintf(stderr, "patch %lld loops %zu sides %zu left %d\n", (long long)patch,
+        patches.Loops[patch].size(), front.size(), good);
+    }
     vtkRemeshAdvancingFront advancing;
     advancing.MinimumAngle = this->MinimumAngle;
     advancing.Patch = patch;
     const std::size_t first = triangles.size() / 3;
     const vtkRemeshStatus result =
       advancing.Execute(locator, size, front, points, triangles, frontCounts);
+    if (getenv("DSR_DEBUG"))
+    {
+      fprintf(stderr, "patch %lld faces %zu front %zu triangles %zu points %lld\n", (long long)patch,
+        locator.GetFaces().size(), front.size(), triangles.size() / 3 - first,
+        (long long)points.GetNumberOfPoints());
+    }
     if (!result.Ok)
     {
       vtkErrorMacro("Cannot remesh patch " << patch << " (" << locator.GetFaces().size()
@@ -182,6 +213,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
   // 4. Assembly: points, triangles, data interpolated from the host.
   timer->StartTimer();
+  vtkRemeshAssembly::DropUnusedPoints(points, triangles);
   vtkRemeshAssembly assembly;
   assembly.PointsDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION ||
     (this->OutputPointsPrecision == vtkAlgorithm::DEFAULT_PRECISION &&
@@ -209,6 +241,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "FrontExistingPoints", static_cast<double>(frontCounts.ExistingPoints) },
     { "FrontRetries", static_cast<double>(frontCounts.Retries) },
     { "FrontEarClipped", static_cast<double>(frontCounts.EarClipped) },
+    { "FrontReopened", static_cast<double>(frontCounts.Reopened) },
     { "LocatorWalks", static_cast<double>(locatorCounts.Walks) },
     { "LocatorOctree", static_cast<double>(locatorCounts.Octree) },
     { "LocatorBruteForce", static_cast<double>(locatorCounts.BruteForce) },

@@ -46,6 +46,7 @@ constexpr int Levels = 5;
 const double LevelAngle[Levels] = { 1.0, 0.66, 0.4, 0.2, 0.066 }; // x MinimumAngle
 const double LevelMaxAngle[Levels] = { 120.0, 140.0, 155.0, 168.0, 176.0 };
 const double LevelSearch[Levels] = { 1.5, 2.0, 2.5, 3.0, 3.5 };
+const double LevelMaxSide[Levels] = { 1.5, 1.8, 2.2, 2.6, 3.0 }; // x max(r, L)
 
 //------------------------------------------------------------------------------
 struct Vec
@@ -155,9 +156,11 @@ public:
   }
 
   bool Seed();
-  void AddSide(vtkIdType a, vtkIdType b);
-  void Advance();
+  void AddSide(vtkIdType a, vtkIdType b, bool closeReverse = true);
+  bool Advance(vtkIdType maximumTriangles);
+  bool Reopen(double radius);
   std::string CloseHoles();
+  std::size_t FirstTriangle = 0; ///< where this patch's triangles start
   std::size_t LiveSides() const { return this->SideLookup.size(); }
 
 private:
@@ -253,6 +256,29 @@ void Front::Gather(const Vec& low,
   points.clear();
   // Sides are filed by midpoint: widen by half the longest side (<= 2 cells).
   const double margin = 2.0 * this->Cell;
+  const double span = std::max({ high.x - low.x, high.y - low.y, high.z - low.z }) + 2 * margin;
+  if (!(span < 48.0 * this->Cell))
+  {
+    // A box of more cells than the grid holds: visit what there is.
+    for (auto& entry : this->SideGrid)
+    {
+      for (int id : entry.second)
+      {
+        if (this->Sides[id].Alive)
+        {
+          sides.push_back(id);
+        }
+      }
+    }
+    for (std::size_t id = 0; id < this->Locals.size(); ++id)
+    {
+      if (this->Locals[id].Degree > 0)
+      {
+        points.push_back(static_cast<int>(id));
+      }
+    }
+    return;
+  }
   const std::int64_t i0 = static_cast<std::int64_t>(std::floor((low.x - margin) / this->Cell));
   const std::int64_t i1 = static_cast<std::int64_t>(std::floor((high.x + margin) / this->Cell));
   const std::int64_t j0 = static_cast<std::int64_t>(std::floor((low.y - margin) / this->Cell));
@@ -328,15 +354,17 @@ void Front::Push(int side)
 }
 
 //------------------------------------------------------------------------------
-void Front::AddSide(vtkIdType ga, vtkIdType gb)
+void Front::AddSide(vtkIdType ga, vtkIdType gb, bool closeReverse)
 {
   const int a = this->LocalOf(ga), b = this->LocalOf(gb);
   if (a == b)
   {
     return;
   }
+  // Initial sides never close each other: the two sides of a line inside the
+  // patch (a slit) are both part of the front.
   auto reverse = this->SideLookup.find(this->Key(b, a));
-  if (reverse != this->SideLookup.end() && this->Sides[reverse->second].Alive)
+  if (closeReverse && reverse != this->SideLookup.end() && this->Sides[reverse->second].Alive)
   {
     this->KillSide(reverse->second); // the two sides close each other
     return;
@@ -447,6 +475,12 @@ bool Front::Valid(int a,
   {
     return false;
   }
+  // New sides no longer than the level allows (no growth from side to side).
+  const double longest = std::max((cx - ax).Norm(), (cx - bx).Norm());
+  if (longest > LevelMaxSide[level] * std::max(r, (bx - ax).Norm()))
+  {
+    return false;
+  }
   auto to2D = [&](const Vec& x)
   {
     const Vec e = x - m;
@@ -490,6 +524,12 @@ bool Front::Valid(int a,
       }
     }
   }
+  // The corner of the triangle at each of its points, as a cone of two rays
+  // (counter-clockwise): a side from that point into the cone enters the
+  // triangle, i.e. the meshed region there.
+  auto intoCorner = [&](const P2& at, const P2& first, const P2& second, const P2& w) {
+    return Orient(at, first, w) > eps && Orient(at, w, second) > eps;
+  };
   for (int s : this->ScratchSides)
   {
     if (s == side)
@@ -497,6 +537,10 @@ bool Front::Valid(int a,
       continue;
     }
     const Side& other = this->Sides[s];
+    if (!isNew && ((other.A == a && other.B == c) || (other.A == c && other.B == b)))
+    {
+      return false; // the triangle would lie on the meshed side of a live side
+    }
     if (!visible(other.A) && !visible(other.B))
     {
       continue;
@@ -505,6 +549,17 @@ bool Front::Valid(int a,
     const bool touchesA = other.A == a || other.B == a;
     const bool touchesB = other.A == b || other.B == b;
     const bool touchesC = !isNew && (other.A == c || other.B == c);
+    const int shared = (touchesA ? 1 : 0) + (touchesB ? 1 : 0) + (touchesC ? 1 : 0);
+    if (shared == 1)
+    {
+      const bool fromA = other.A == a || other.A == b || other.A == c;
+      const P2 w = fromA ? v : u;
+      if ((touchesA && intoCorner(a2, b2, c2, w)) || (touchesB && intoCorner(b2, c2, a2, w)) ||
+        (touchesC && intoCorner(c2, a2, b2, w)))
+      {
+        return false;
+      }
+    }
     if (!(touchesA || touchesC) && SegmentsCross(a2, c2, u, v, eps))
     {
       return false;
@@ -630,11 +685,15 @@ bool Front::TrySide(int side)
 }
 
 //------------------------------------------------------------------------------
-void Front::Advance()
+bool Front::Advance(vtkIdType maximumTriangles)
 {
   const double penalty = 1e6 * this->Cell;
   while (!this->Heap.empty())
   {
+    if (this->Stats.Triangles > maximumTriangles)
+    {
+      return false; // the front escaped its patch or cycles: never run forever
+    }
     const Entry top = this->Heap.top();
     this->Heap.pop();
     Side& s = this->Sides[top.second];
@@ -655,6 +714,91 @@ void Front::Advance()
       this->Push(top.second);
     }
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool Front::Reopen(double radius)
+{
+  // Remove the triangles of this patch with a corner near a stuck side, give
+  // their sides back to the front (where two removed triangles meet, or a
+  // removed triangle meets a live side, the sides close each other), and let
+  // the stuck sides start again from the first level.
+  std::vector<char> near(this->Locals.size(), 0);
+  std::vector<int> stuck;
+  for (const auto& entry : this->SideLookup)
+  {
+    stuck.push_back(this->Sides[entry.second].A);
+    stuck.push_back(this->Sides[entry.second].B);
+  }
+  if (stuck.empty())
+  {
+    return false;
+  }
+  for (int p : stuck)
+  {
+    const Vec& x = this->Locals[p].X;
+    const std::int64_t reach = static_cast<std::int64_t>(std::ceil(radius / this->Cell));
+    const std::int64_t ci = static_cast<std::int64_t>(std::floor(x.x / this->Cell));
+    const std::int64_t cj = static_cast<std::int64_t>(std::floor(x.y / this->Cell));
+    const std::int64_t ck = static_cast<std::int64_t>(std::floor(x.z / this->Cell));
+    for (std::int64_t i = ci - reach; i <= ci + reach; ++i)
+    {
+      for (std::int64_t j = cj - reach; j <= cj + reach; ++j)
+      {
+        for (std::int64_t k = ck - reach; k <= ck + reach; ++k)
+        {
+          auto it = this->PointGrid.find(this->CellKey(i, j, k));
+          if (it == this->PointGrid.end())
+          {
+            continue;
+          }
+          for (int q : it->second)
+          {
+            near[q] = near[q] || (this->Locals[q].X - x).Norm() <= radius;
+          }
+        }
+      }
+    }
+  }
+  std::vector<std::array<vtkIdType, 3>> removed;
+  std::size_t kept = this->FirstTriangle;
+  for (std::size_t t = this->FirstTriangle; t < this->Triangles.size() / 3; ++t)
+  {
+    const vtkIdType* ids = this->Triangles.data() + 3 * t;
+    bool remove = false;
+    for (int k = 0; k < 3 && !remove; ++k)
+    {
+      auto it = this->GlobalToLocal.find(ids[k]);
+      remove = it != this->GlobalToLocal.end() && near[it->second];
+    }
+    if (remove)
+    {
+      removed.push_back({ { ids[0], ids[1], ids[2] } });
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Triangles[3 * kept + k] = ids[k];
+    }
+    ++kept;
+  }
+  this->Triangles.resize(3 * kept);
+  this->Stats.Triangles -= static_cast<vtkIdType>(removed.size());
+  for (const auto& t : removed)
+  {
+    this->AddSide(t[0], t[1]);
+    this->AddSide(t[1], t[2]);
+    this->AddSide(t[2], t[0]);
+  }
+  for (const auto& entry : this->SideLookup)
+  {
+    Side& side = this->Sides[entry.second];
+    side.Failures = 0;
+    side.Priority = (this->Locals[side.B].X - this->Locals[side.A].X).Norm();
+    this->Push(entry.second);
+  }
+  return !removed.empty();
 }
 
 //------------------------------------------------------------------------------
@@ -769,6 +913,31 @@ std::string Front::CloseHoles()
       }
       if (bestEar == loop.size())
       {
+        // No clean ear in the loop's plane (a curved or folded hole): the
+        // ear of best shape that faces along its points' normals.
+        for (std::size_t i = 0; i < loop.size(); ++i)
+        {
+          const int p = loop[(i + loop.size() - 1) % loop.size()], q = loop[i],
+                    w = loop[(i + 1) % loop.size()];
+          const Vec& px = this->Locals[p].X;
+          const Vec normal = (this->Locals[q].X - px).Cross(this->Locals[w].X - px);
+          const Vec pointNormals =
+            this->Locals[p].Normal + this->Locals[q].Normal + this->Locals[w].Normal;
+          if (normal.Dot(pointNormals) <= 0.0)
+          {
+            continue;
+          }
+          double smallest, largest;
+          Angles(px, this->Locals[q].X, this->Locals[w].X, smallest, largest);
+          if (smallest > bestAngle)
+          {
+            bestAngle = smallest;
+            bestEar = i;
+          }
+        }
+      }
+      if (bestEar == loop.size())
+      {
         break;
       }
       const std::size_t i = bestEar;
@@ -812,6 +981,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   Counts& counts) const
 {
   Front state(locator, size, points, triangles, counts, *this);
+  const std::size_t first = triangles.size() / 3;
   if (front.empty())
   {
     if (!state.Seed())
@@ -821,9 +991,42 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   }
   for (const auto& side : front)
   {
-    state.AddSide(side[0], side[1]);
+    state.AddSide(side[0], side[1], false);
   }
-  state.Advance();
+  // The patch's area bounds the number of triangles the front can make.
+  double area = 0.0;
+  for (vtkIdType f : locator.GetFaces())
+  {
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double bary[3] = { 0, 0, 0 };
+      bary[k] = 1.0;
+      locator.Evaluate(f, bary, corner[k]);
+    }
+    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
+    area += 0.5 * u.Cross(v).Norm();
+  }
+  const double h = size.LargestSize();
+  const double smallest = std::max(size.MinimumSize, 0.5 * h);
+  const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
+    static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
+  state.FirstTriangle = first;
+  // Advance; where the front is stuck, remove the triangles around it and
+  // advance again, over a wider region each round.
+  for (int round = 0; round < 4; ++round)
+  {
+    if (!state.Advance(limit))
+    {
+      return { false,
+        "the front did not converge (more than " + std::to_string(limit) + " triangles)" };
+    }
+    if (state.LiveSides() == 0 || !state.Reopen((1.0 + round) * h))
+    {
+      break;
+    }
+    ++counts.Reopened;
+  }
   const std::string problem = state.CloseHoles();
   if (!problem.empty())
   {

@@ -45,6 +45,7 @@ public:
     vtkIdType ExistingPoints = 0; ///< triangles closed onto an existing front point
     vtkIdType Retries = 0;        ///< sides that failed once and were tried again
     vtkIdType EarClipped = 0;     ///< triangles made by the final hole closing
+    vtkIdType Reopened = 0;       ///< times triangles around a stuck front were removed
   };
 
   /// Smallest angle (degrees) of a new triangle on the first try of a side.

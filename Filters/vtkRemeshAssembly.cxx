@@ -118,6 +118,34 @@ void vtkRemeshAssembly::Execute(vtkPolyData* input, const vtkRemeshPreparedSurfa
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkRemeshAssembly::DropUnusedPoints(
+  vtkRemeshMeshPoints& points, std::vector<vtkIdType>& triangles)
+{
+  const vtkIdType n = points.GetNumberOfPoints();
+  std::vector<vtkIdType> newId(n, -1);
+  for (vtkIdType id : triangles)
+  {
+    newId[id] = 0;
+  }
+  vtkRemeshMeshPoints kept;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    if (newId[p] == 0)
+    {
+      newId[p] = kept.Add(points.GetPoint(p), points.HostFace[p], points.Bary.data() + 3 * p,
+        points.Kind[p], points.Owner[p]);
+    }
+  }
+  for (vtkIdType& id : triangles)
+  {
+    id = newId[id];
+  }
+  const vtkIdType removed = n - kept.GetNumberOfPoints();
+  points = std::move(kept);
+  return removed;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(
   const vtkRemeshMeshPoints& points, const std::vector<vtkIdType>& triangles, double h)
 {

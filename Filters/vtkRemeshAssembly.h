@@ -48,6 +48,10 @@ public:
     const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& trianglePatch,
     const std::vector<vtkIdType>& triangleHost, vtkPolyData* output) const;
 
+  /// Removes the points no triangle uses (left by a front that was reopened)
+  /// and renumbers the triangles; returns how many were removed.
+  static vtkIdType DropUnusedPoints(vtkRemeshMeshPoints& points, std::vector<vtkIdType>& triangles);
+
   /// Shape measures of a triangulation; edges judged against size h.
   static Quality Measure(
     const vtkRemeshMeshPoints& points, const std::vector<vtkIdType>& triangles, double h);

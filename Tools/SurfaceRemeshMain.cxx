@@ -514,6 +514,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "existing_points", count("FrontExistingPoints"));
       report.Set("mesh", "retries", count("FrontRetries"));
       report.Set("mesh", "ear_clipped", count("FrontEarClipped"));
+      report.Set("mesh", "reopened", count("FrontReopened"));
       report.Set("mesh", "locator_walks", count("LocatorWalks"));
       report.Set("mesh", "locator_octree", count("LocatorOctree"));
       report.Set("mesh", "locator_brute_force", count("LocatorBruteForce"));
