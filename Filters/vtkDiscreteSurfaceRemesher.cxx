@@ -57,7 +57,8 @@ bool vtkDiscreteSurfaceRemesher::ReportProgress(double fraction)
 
 //------------------------------------------------------------------------------
 int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -92,8 +93,8 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
   // The desired size: uniform for now, from the bounds when not given.
   const auto& b = host.Bounds;
-  const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-    (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   vtkRemeshSizingField size;
   size.TargetSize =
     this->TargetEdgeLength > 0.0 ? this->TargetEdgeLength : this->RelativeEdgeLength * diagonal;
@@ -142,43 +143,12 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         }
       }
     }
-    if (getenv("DSR_DEBUG"))
-    {
-      int good = 0;
-      for (const auto& side : front)
-      {
-        const double* a = points.GetPoint(side[0]);
-        const double* bb = points.GetPoint(side[1]);
-        double m[3], t[3];
-        for (int c = 0; c < 3; ++c)
-        {
-          m[c] = 0.5 * (a[c] + bb[c]);
-          t[c] = bb[c] - a[c];
-        }
-        const vtkRemeshHostPoint where = locator.Project(m, -1);
-        const double* n = locator.FaceNormal(where.Face);
-        const double d[3] = { n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
-          n[0] * t[1] - n[1] * t[0] };
-        const double third[3] = { 1.0 / 3, 1.0 / 3, 1.0 / 3 };
-        double c[3];
-        locator.Evaluate(where.Face, third, c);
-        good += ((c[0] - m[0]) * d[0] + (c[1] - m[1]) * d[1] + (c[2] - m[2]) * d[2]) > 0 ? 1 : 0;
-      }
-      fprintf(stderr, "patch %lld loops %zu sides %zu left %d\n", (long long)patch,
-        patches.Loops[patch].size(), front.size(), good);
-    }
     vtkRemeshAdvancingFront advancing;
     advancing.MinimumAngle = this->MinimumAngle;
     advancing.Patch = patch;
     const std::size_t first = triangles.size() / 3;
     const vtkRemeshStatus result =
       advancing.Execute(locator, size, front, points, triangles, frontCounts);
-    if (getenv("DSR_DEBUG"))
-    {
-      fprintf(stderr, "patch %lld faces %zu front %zu triangles %zu points %lld\n", (long long)patch,
-        locator.GetFaces().size(), front.size(), triangles.size() / 3 - first,
-        (long long)points.GetNumberOfPoints());
-    }
     if (!result.Ok)
     {
       vtkErrorMacro("Cannot remesh patch " << patch << " (" << locator.GetFaces().size()
@@ -216,18 +186,17 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshAssembly::DropUnusedPoints(points, triangles);
   vtkRemeshAssembly assembly;
   assembly.PointsDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION ||
-    (this->OutputPointsPrecision == vtkAlgorithm::DEFAULT_PRECISION &&
-      input->GetPoints()->GetDataType() == VTK_DOUBLE);
+                          (this->OutputPointsPrecision == vtkAlgorithm::DEFAULT_PRECISION &&
+                            input->GetPoints()->GetDataType() == VTK_DOUBLE);
   assembly.GeneratePatchIds = this->GeneratePatchIds;
   assembly.GenerateHostFaceIds = this->GenerateHostFaceIds;
-  assembly.Execute(input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost,
-    output);
+  assembly.Execute(
+    input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost, output);
   const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h);
   timer->StopTimer();
 
   vtkFieldData* fieldData = output->GetFieldData();
-  vtkRemeshSurfaceOutput::WriteCounts(
-    stages.Prepared, host, stages.Features, patches, fieldData);
+  vtkRemeshSurfaceOutput::WriteCounts(stages.Prepared, host, stages.Features, patches, fieldData);
   vtkRemeshSurfaceOutput::WriteTimes(stages.Times, fieldData);
   const std::pair<const char*, double> values[] = {
     { "TargetEdgeLength", h },
@@ -267,8 +236,8 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
-  os << indent << "RegionArrayName: "
-     << (this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
+     << "\n";
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "GeneratePatchIds: " << (this->GeneratePatchIds ? "On" : "Off") << "\n";

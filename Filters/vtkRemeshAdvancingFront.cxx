@@ -38,6 +38,7 @@
 #include <queue>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace
@@ -228,6 +229,24 @@ private:
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
   std::vector<int> ScratchSides, ScratchPoints;
+  /// Directed edges of this patch's triangles: a new triangle may not repeat
+  /// one (that would stack two triangles on one side of an edge).
+  std::unordered_set<std::uint64_t> UsedEdges;
+
+public:
+  static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
+  {
+    return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+  }
+  void AddTriangle(vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    this->Triangles.insert(this->Triangles.end(), { a, b, c });
+    this->UsedEdges.insert(EdgeKey(a, b));
+    this->UsedEdges.insert(EdgeKey(b, c));
+    this->UsedEdges.insert(EdgeKey(c, a));
+    ++this->Stats.Triangles;
+  }
+  bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.count(EdgeKey(a, b)) > 0; }
 };
 
 //------------------------------------------------------------------------------
@@ -440,8 +459,7 @@ bool Front::Seed()
     const vtkRemeshHostPoint where = this->Locator.Project(&x.x, best);
     ids[k] = this->Locals[this->NewPoint(where)].Global;
   }
-  this->Triangles.insert(this->Triangles.end(), { ids[0], ids[1], ids[2] });
-  ++this->Stats.Triangles;
+  this->AddTriangle(ids[0], ids[1], ids[2]);
   // The rest of the patch lies outside: the sides run the other way round.
   this->AddSide(ids[0], ids[2]);
   this->AddSide(ids[2], ids[1]);
@@ -464,6 +482,11 @@ bool Front::Valid(int a,
 {
   const Vec& ax = this->Locals[a].X;
   const Vec& bx = this->Locals[b].X;
+  if (c >= 0 && (this->Used(this->Locals[b].Global, this->Locals[c].Global) ||
+                  this->Used(this->Locals[c].Global, this->Locals[a].Global)))
+  {
+    return false; // an edge already meshed on this side
+  }
   // Faces along n, with angles within the bounds of this level.
   if ((bx - ax).Cross(cx - ax).Dot(n) <= 0.0)
   {
@@ -527,9 +550,8 @@ bool Front::Valid(int a,
   // The corner of the triangle at each of its points, as a cone of two rays
   // (counter-clockwise): a side from that point into the cone enters the
   // triangle, i.e. the meshed region there.
-  auto intoCorner = [&](const P2& at, const P2& first, const P2& second, const P2& w) {
-    return Orient(at, first, w) > eps && Orient(at, w, second) > eps;
-  };
+  auto intoCorner = [&](const P2& at, const P2& first, const P2& second, const P2& w)
+  { return Orient(at, first, w) > eps && Orient(at, w, second) > eps; };
   for (int s : this->ScratchSides)
   {
     if (s == side)
@@ -555,7 +577,7 @@ bool Front::Valid(int a,
       const bool fromA = other.A == a || other.A == b || other.A == c;
       const P2 w = fromA ? v : u;
       if ((touchesA && intoCorner(a2, b2, c2, w)) || (touchesB && intoCorner(b2, c2, a2, w)) ||
-        (touchesC && intoCorner(c2, a2, b2, w)))
+          (touchesC && intoCorner(c2, a2, b2, w)))
       {
         return false;
       }
@@ -586,9 +608,7 @@ bool Front::Valid(int a,
 void Front::Accept(int side, int c)
 {
   const int a = this->Sides[side].A, b = this->Sides[side].B;
-  this->Triangles.insert(this->Triangles.end(),
-    { this->Locals[a].Global, this->Locals[b].Global, this->Locals[c].Global });
-  ++this->Stats.Triangles;
+  this->AddTriangle(this->Locals[a].Global, this->Locals[b].Global, this->Locals[c].Global);
   this->KillSide(side);
   this->AddSide(this->Locals[a].Global, this->Locals[c].Global);
   this->AddSide(this->Locals[c].Global, this->Locals[b].Global);
@@ -787,6 +807,13 @@ bool Front::Reopen(double radius)
   this->Stats.Triangles -= static_cast<vtkIdType>(removed.size());
   for (const auto& t : removed)
   {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->UsedEdges.erase(EdgeKey(t[k], t[(k + 1) % 3]));
+    }
+  }
+  for (const auto& t : removed)
+  {
     this->AddSide(t[0], t[1]);
     this->AddSide(t[1], t[2]);
     this->AddSide(t[2], t[0]);
@@ -826,12 +853,14 @@ std::string Front::CloseHoles()
       continue;
     }
     std::vector<int> loop; // local points
+    std::vector<int> loopSides;
     int side = start;
     bool closed = false;
     while (!used[side])
     {
       used[side] = 1;
       loop.push_back(this->Sides[side].A);
+      loopSides.push_back(side);
       const int next = this->Sides[side].B;
       if (next == this->Sides[start].A)
       {
@@ -856,10 +885,12 @@ std::string Front::CloseHoles()
     }
     if (!closed || loop.size() < 3)
     {
-      open += static_cast<vtkIdType>(loop.size());
+      open += static_cast<vtkIdType>(loopSides.size());
       continue;
     }
-    // Ear clipping in the loop's tangent plane (average point normal).
+    // Ear clipping in the loop's tangent plane (average point normal); the
+    // triangles are kept only if the whole loop closes.
+    std::vector<std::array<vtkIdType, 3>> pending;
     Vec n(0, 0, 0), centre(0, 0, 0);
     for (int p : loop)
     {
@@ -884,7 +915,7 @@ std::string Front::CloseHoles()
         const int p = loop[(i + loop.size() - 1) % loop.size()], q = loop[i],
                   w = loop[(i + 1) % loop.size()];
         const P2 p2 = to2D(p), q2 = to2D(q), w2 = to2D(w);
-        if (Orient(p2, q2, w2) <= 0.0)
+        if (Orient(p2, q2, w2) <= 0.0 || this->Used(this->Locals[w].Global, this->Locals[p].Global))
         {
           continue; // reflex or flat
         }
@@ -923,7 +954,8 @@ std::string Front::CloseHoles()
           const Vec normal = (this->Locals[q].X - px).Cross(this->Locals[w].X - px);
           const Vec pointNormals =
             this->Locals[p].Normal + this->Locals[q].Normal + this->Locals[w].Normal;
-          if (normal.Dot(pointNormals) <= 0.0)
+          if (normal.Dot(pointNormals) <= 0.0 ||
+              this->Used(this->Locals[w].Global, this->Locals[p].Global))
           {
             continue;
           }
@@ -944,29 +976,29 @@ std::string Front::CloseHoles()
       const int p = loop[(i + loop.size() - 1) % loop.size()], q = loop[i],
                 w = loop[(i + 1) % loop.size()];
       // The loop runs with the hole on its left: (p, q, w) keeps that orientation.
-      this->Triangles.insert(this->Triangles.end(),
-        { this->Locals[p].Global, this->Locals[q].Global, this->Locals[w].Global });
-      ++this->Stats.Triangles;
-      ++this->Stats.EarClipped;
+      pending.push_back(
+        { { this->Locals[p].Global, this->Locals[q].Global, this->Locals[w].Global } });
       loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(i));
     }
-    if (loop.size() == 3)
+    if (loop.size() == 3 && !this->Used(this->Locals[loop[2]].Global, this->Locals[loop[0]].Global))
     {
-      this->Triangles.insert(this->Triangles.end(),
-        { this->Locals[loop[0]].Global,
-          this->Locals[loop[1]].Global,
-          this->Locals[loop[2]].Global });
-      ++this->Stats.Triangles;
-      ++this->Stats.EarClipped;
+      pending.push_back({ { this->Locals[loop[0]].Global,
+        this->Locals[loop[1]].Global,
+        this->Locals[loop[2]].Global } });
+      for (const auto& t : pending)
+      {
+        this->AddTriangle(t[0], t[1], t[2]);
+        ++this->Stats.EarClipped;
+      }
+      for (int closedSide : loopSides)
+      {
+        this->KillSide(closedSide);
+      }
     }
     else
     {
-      open += static_cast<vtkIdType>(loop.size());
+      open += static_cast<vtkIdType>(loopSides.size());
     }
-  }
-  for (int side : order)
-  {
-    this->KillSide(side);
   }
   return open > 0 ? std::to_string(open) + " front side(s) could not be closed" : std::string();
 }
@@ -1010,10 +1042,12 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   const double h = size.LargestSize();
   const double smallest = std::max(size.MinimumSize, 0.5 * h);
   const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
-    static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
+                          static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
   state.FirstTriangle = first;
-  // Advance; where the front is stuck, remove the triangles around it and
-  // advance again, over a wider region each round.
+  // Advance, close what is left by ear clipping; where the front is still
+  // stuck, remove the triangles around it and advance again, over a wider
+  // region each round.
+  std::string problem;
   for (int round = 0; round < 4; ++round)
   {
     if (!state.Advance(limit))
@@ -1027,7 +1061,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     }
     ++counts.Reopened;
   }
-  const std::string problem = state.CloseHoles();
+  problem = state.CloseHoles();
   if (!problem.empty())
   {
     return { false, problem };

@@ -29,10 +29,14 @@
 #include <map>
 
 //------------------------------------------------------------------------------
-void vtkRemeshAssembly::Execute(vtkPolyData* input, const vtkRemeshPreparedSurface& prepared,
-  const vtkRemeshHostSurface& host, const vtkRemeshMeshPoints& points,
-  const std::vector<vtkIdType>& triangles, const std::vector<vtkIdType>& trianglePatch,
-  const std::vector<vtkIdType>& triangleHost, vtkPolyData* output) const
+void vtkRemeshAssembly::Execute(vtkPolyData* input,
+  const vtkRemeshPreparedSurface& prepared,
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>& trianglePatch,
+  const std::vector<vtkIdType>& triangleHost,
+  vtkPolyData* output) const
 {
   const vtkIdType numberOfPoints = points.GetNumberOfPoints();
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(triangles.size() / 3);
@@ -118,8 +122,8 @@ void vtkRemeshAssembly::Execute(vtkPolyData* input, const vtkRemeshPreparedSurfa
 }
 
 //------------------------------------------------------------------------------
-vtkIdType vtkRemeshAssembly::DropUnusedPoints(
-  vtkRemeshMeshPoints& points, std::vector<vtkIdType>& triangles)
+vtkIdType vtkRemeshAssembly::DropUnusedPoints(vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles)
 {
   const vtkIdType n = points.GetNumberOfPoints();
   std::vector<vtkIdType> newId(n, -1);
@@ -132,8 +136,11 @@ vtkIdType vtkRemeshAssembly::DropUnusedPoints(
   {
     if (newId[p] == 0)
     {
-      newId[p] = kept.Add(points.GetPoint(p), points.HostFace[p], points.Bary.data() + 3 * p,
-        points.Kind[p], points.Owner[p]);
+      newId[p] = kept.Add(points.GetPoint(p),
+        points.HostFace[p],
+        points.Bary.data() + 3 * p,
+        points.Kind[p],
+        points.Owner[p]);
     }
   }
   for (vtkIdType& id : triangles)
@@ -146,8 +153,9 @@ vtkIdType vtkRemeshAssembly::DropUnusedPoints(
 }
 
 //------------------------------------------------------------------------------
-vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(
-  const vtkRemeshMeshPoints& points, const std::vector<vtkIdType>& triangles, double h)
+vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  double h)
 {
   Quality quality;
   const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
@@ -180,7 +188,8 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(
       edges[{ std::min(a, b), std::max(a, b) }] = std::sqrt(l2[k]);
     }
     const double cross[3] = { u[0][1] * u[2][2] - u[0][2] * u[2][1],
-      u[0][2] * u[2][0] - u[0][0] * u[2][2], u[0][0] * u[2][1] - u[0][1] * u[2][0] };
+      u[0][2] * u[2][0] - u[0][0] * u[2][2],
+      u[0][0] * u[2][1] - u[0][1] * u[2][0] };
     const double area =
       0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
     const double denominator = l2[0] + l2[1] + l2[2];
@@ -193,11 +202,12 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(
       // Angle at corner k between edges k (to k+1) and k+2 reversed (to k-1).
       const double* e1 = u[k];
       const double e2[3] = { -u[(k + 2) % 3][0], -u[(k + 2) % 3][1], -u[(k + 2) % 3][2] };
-      const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0] };
+      const double c[3] = {
+        e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]
+      };
       const double angle = std::atan2(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]),
                              e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]) *
-        180.0 / 3.14159265358979323846;
+                           180.0 / 3.14159265358979323846;
       quality.MinimumAngle = std::min(quality.MinimumAngle, angle);
       quality.MaximumAngle = std::max(quality.MaximumAngle, angle);
     }
