@@ -9,6 +9,7 @@ set(dsr_shared_data "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 set(test_sources
   Cxx/RemeshTestChecks.cxx
   Cxx/RemeshTestShapes.cxx
+  Cxx/TestDiscreteSurfaceRemesher.cxx
   Cxx/TestRemeshFeatureDetection.cxx
   Cxx/TestRemeshHostPreparation.cxx
   Cxx/TestRemeshHostSurface.cxx

@@ -639,14 +639,30 @@ class Suite:
 
     # -- options -----------------------------------------------------------------
 
-    def remesh_not_available(self):
-        """Remeshing (no --features-only) is refused until the remesher exists.
+    def remesh(self):
+        """Without --features-only the advancing-front remesher runs: a closed,
+        triangulated cube comes out closed, with PatchId and a quality section."""
+        output = self.path("out_remesh.vtp")
+        report = self.path("report_remesh.json")
+        result = self.tool.run(self.valid_vtp(), output, "--relative-edge-length", "0.1",
+                               "--report", report)
+        require_no_crash(result)
+        if result.returncode != 0:
+            raise Failure("remeshing failed: " + result.describe())
+        data = require_valid_output(output)
+        with open(report) as handle:
+            quality = json.load(handle).get("quality", {})
+        for key in ("mean_quality", "minimum_angle", "maximum_angle", "edges_in_band"):
+            if key not in quality:
+                raise Failure("report has no quality.%s" % key)
+        if quality["mean_quality"] < 0.9:
+            raise Failure("mean quality %.3f < 0.9 on a cube" % quality["mean_quality"])
+        return "%d triangles, mean quality %.3f" % (triangle_count(data), quality["mean_quality"])
 
-        Update this case when the advancing-front remesher lands: then the
-        run must succeed and the output be a remeshed surface.
-        """
+    def recovery_not_available(self):
+        """Surface recovery modes other than none are refused until they exist."""
         message = error_message(self.tool.run(self.valid_vtp(), self.path("out_remesh.vtp"),
-                                              "--relative-edge-length", "0.05"))
+                                              "--recovery", "cubic"))
         if "not available" not in message:
             raise Failure("message does not say 'not available': %r" % message)
         return message
@@ -791,7 +807,8 @@ class Suite:
         self.case("contents.lines-only", self.no_polygons, write_lines_only, "lines_only")
         self.case("contents.vertices-only", self.no_polygons, write_vertices_only, "vertices_only")
 
-        self.case("options.remesh-not-available", self.remesh_not_available)
+        self.case("options.remesh", self.remesh)
+        self.case("options.recovery-not-available", self.recovery_not_available)
         self.case("options.region-array-missing", self.missing_region_array)
         refusals = [
             ("output-folder-missing", ["{IN}", "{WORK}/no/such/folder/out.vtp", "--features-only"]),

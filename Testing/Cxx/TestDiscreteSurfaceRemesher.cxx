@@ -1,0 +1,235 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "RemeshTestChecks.h"
+#include "RemeshTestShapes.h"
+#include "vtkDiscreteSurfaceRemesher.h"
+
+#include "vtkCellData.h"
+#include "vtkCellLocator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkGenericCell.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkTriangleFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace
+{
+struct Remeshed
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  int Errors = 0;
+  std::string Message;
+  double Count(const char* name) const { return RemeshTestChecks::Count(this->Mesh, name); }
+};
+
+Remeshed Remesh(vtkPolyData* input, double relative)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  vtkNew<RemeshTestChecks::MessageCounter> messages;
+  messages->Watch(remesher);
+  messages->Watch(remesher->GetExecutive());
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(relative);
+  remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  remesher->Update();
+  Remeshed result;
+  result.Mesh = vtkSmartPointer<vtkPolyData>::New();
+  result.Mesh->DeepCopy(remesher->GetOutput());
+  result.Errors = messages->Errors;
+  result.Message = messages->First;
+  return result;
+}
+
+// V - E + F of a triangulation.
+long EulerCharacteristic(vtkPolyData* mesh)
+{
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      edges.insert({ std::min(ids[k], ids[(k + 1) % n]), std::max(ids[k], ids[(k + 1) % n]) });
+    }
+  }
+  return static_cast<long>(mesh->GetNumberOfPoints()) - static_cast<long>(edges.size()) +
+    static_cast<long>(mesh->GetNumberOfCells());
+}
+
+// Largest distance of the mesh's points to the input surface (the VTK shapes
+// have float points: the distance is judged against float precision).
+double DistanceToInput(vtkPolyData* mesh, vtkPolyData* input)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  triangles->Update();
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(triangles->GetOutput());
+  locator->BuildLocator();
+  double largest = 0.0;
+  vtkNew<vtkGenericCell> cell;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3], closest[3], d2;
+    vtkIdType id;
+    int sub;
+    mesh->GetPoint(p, x);
+    locator->FindClosestPoint(x, closest, cell, id, sub, d2);
+    largest = std::max(largest, std::sqrt(d2));
+  }
+  return largest;
+}
+
+void ExpectValidClosedMesh(const Remeshed& result, vtkPolyData* input, long euler)
+{
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  ASSERT_GT(result.Mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(result.Mesh->GetNumberOfPolys(), result.Mesh->GetNumberOfCells());
+  EXPECT_EQ(RemeshTestChecks::CountBoundaryEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), euler);
+  EXPECT_LT(DistanceToInput(result.Mesh, input), 1e-6);
+}
+}
+
+TEST(DiscreteSurfaceRemesher, CubeGivesAClosedOrientedMeshOfGoodShape)
+{
+  auto cube = RemeshTestShapes::Cube();
+  const auto result = Remesh(cube, 0.08);
+  ExpectValidClosedMesh(result, cube, 2);
+  EXPECT_GT(result.Count("MeanQuality"), 0.95);
+  EXPECT_GT(result.Count("MinimumAngle"), 15.0);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.9);
+  EXPECT_EQ(result.Count("NumberOfPatches"), 6);
+  // Every triangle lies in one face of the cube (the ridges are kept).
+  vtkDataArray* patch = result.Mesh->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patch, nullptr);
+  std::set<int> patches;
+  for (vtkIdType c = 0; c < patch->GetNumberOfTuples(); ++c)
+  {
+    patches.insert(static_cast<int>(patch->GetTuple1(c)));
+  }
+  EXPECT_EQ(patches.size(), 6u);
+}
+
+TEST(DiscreteSurfaceRemesher, SphereAndTorusKeepTheirGenus)
+{
+  auto sphere = RemeshTestShapes::Sphere(48, 24);
+  ExpectValidClosedMesh(Remesh(sphere, 0.06), sphere, 2);
+  auto torus = RemeshTestShapes::Torus();
+  ExpectValidClosedMesh(Remesh(torus, 0.04), torus, 0);
+}
+
+TEST(DiscreteSurfaceRemesher, CappedCylinderKeepsItsRims)
+{
+  auto cylinder = RemeshTestShapes::CappedCylinder(48);
+  const auto result = Remesh(cylinder, 0.06);
+  ExpectValidClosedMesh(result, cylinder, 2);
+  // Both rim circles (y = +-0.5 for vtkCylinderSource) carry mesh points.
+  int top = 0, bottom = 0;
+  for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+  {
+    const double* x = result.Mesh->GetPoint(p);
+    const double r = std::sqrt(x[0] * x[0] + x[2] * x[2]);
+    top += (std::abs(x[1] - 0.5) < 1e-9 && std::abs(r - 0.5) < 0.01) ? 1 : 0;
+    bottom += (std::abs(x[1] + 0.5) < 1e-9 && std::abs(r - 0.5) < 0.01) ? 1 : 0;
+  }
+  EXPECT_GE(top, 20);
+  EXPECT_GE(bottom, 20);
+}
+
+TEST(DiscreteSurfaceRemesher, OpenSquareKeepsItsBoundary)
+{
+  auto square = RemeshTestShapes::OpenSquare(4);
+  const auto result = Remesh(square, 0.08);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+  EXPECT_GT(RemeshTestChecks::CountBoundaryEdges(result.Mesh), 4);
+}
+
+TEST(DiscreteSurfaceRemesher, ReproducesALinearPointFieldAndCarriesCellData)
+{
+  auto cube = RemeshTestShapes::Cube();
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Linear");
+  for (vtkIdType p = 0; p < cube->GetNumberOfPoints(); ++p)
+  {
+    const double* x = cube->GetPoint(p);
+    field->InsertNextValue(2.0 * x[0] + 3.0 * x[1] - x[2] + 1.0);
+  }
+  cube->GetPointData()->AddArray(field);
+  vtkNew<vtkIntArray> label;
+  label->SetName("Label");
+  for (vtkIdType c = 0; c < cube->GetNumberOfCells(); ++c)
+  {
+    label->InsertNextValue(static_cast<int>(10 + c));
+  }
+  cube->GetCellData()->AddArray(label);
+  const auto result = Remesh(cube, 0.1);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  vtkDataArray* carried = result.Mesh->GetPointData()->GetArray("Linear");
+  ASSERT_NE(carried, nullptr);
+  for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+  {
+    const double* x = result.Mesh->GetPoint(p);
+    EXPECT_NEAR(carried->GetTuple1(p), 2.0 * x[0] + 3.0 * x[1] - x[2] + 1.0, 1e-9);
+  }
+  // Each patch (a cube face) carries the label of its input cell only.
+  vtkDataArray* labels = result.Mesh->GetCellData()->GetArray("Label");
+  vtkDataArray* patches = result.Mesh->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(labels, nullptr);
+  std::map<int, std::set<int>> seen;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    seen[static_cast<int>(patches->GetTuple1(c))].insert(static_cast<int>(labels->GetTuple1(c)));
+  }
+  for (const auto& entry : seen)
+  {
+    EXPECT_EQ(entry.second.size(), 1u) << "patch " << entry.first;
+  }
+}
+
+TEST(DiscreteSurfaceRemesher, EmptyInputGivesEmptyOutput)
+{
+  vtkNew<vtkPolyData> empty;
+  const auto result = Remesh(empty, 0.1);
+  EXPECT_EQ(result.Mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(result.Errors, 0);
+}
+
+TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  EXPECT_EQ(remesher->GetRelativeEdgeLength(), 0.02);
+  remesher->SetTargetEdgeLength(0.5);
+  EXPECT_EQ(remesher->GetTargetEdgeLength(), 0.5);
+  remesher->SetRelativeEdgeLength(5.0); // clamped
+  EXPECT_EQ(remesher->GetRelativeEdgeLength(), 1.0);
+  remesher->SetFeatureAngle(45.0);
+  EXPECT_EQ(remesher->GetFeatureAngle(), 45.0);
+  remesher->SetMinimumAngle(100.0); // clamped
+  EXPECT_EQ(remesher->GetMinimumAngle(), 60.0);
+  remesher->GenerateHostFaceIdsOn();
+  EXPECT_TRUE(remesher->GetGenerateHostFaceIds());
+  std::ostringstream text;
+  remesher->Print(text);
+  for (const char* name : { "TargetEdgeLength", "RelativeEdgeLength", "MinimumEdgeLength",
+         "MaximumEdgeLength", "FeatureAngle", "CornerAngle", "RegionArrayName", "MinimumAngle",
+         "OutputPointsPrecision", "GeneratePatchIds", "GenerateHostFaceIds" })
+  {
+    EXPECT_NE(text.str().find(name), std::string::npos) << name;
+  }
+}
