@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Set-up, then the main job on the bundled sample: feature recovery on
-# Data/bracket.stl, writing out/bracket-features.vtp, out/bracket-lines.vtp and
-# the JSON report out/bracket-report.json.
+# Set-up, then the main job on the bundled sample Data/bracket.stl:
+#   out/bracket-remeshed.vtp + out/bracket-report.json   the advancing-front remesh
+#   out/bracket-features.vtp + out/bracket-lines.vtp      the recovered patches and lines
+#   out/bracket-features-report.json
+# Extra arguments go to the remesh (e.g. --relative-edge-length 0.01).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 mkdir -p out
 build/bin/surface-remesh Data/bracket.stl out/bracket-features.vtp --features-only \
-  --lines out/bracket-lines.vtp --report out/bracket-report.json "$@"
+  --lines out/bracket-lines.vtp --report out/bracket-features-report.json
+build/bin/surface-remesh Data/bracket.stl out/bracket-remeshed.vtp \
+  --report out/bracket-report.json "$@"
 cat out/bracket-report.json
