@@ -348,7 +348,9 @@ int Front::LocalOf(vtkIdType global)
   // A boundary point: its host face and normal on this patch's side.
   const Vec x(this->Points.GetPoint(global));
   const vtkRemeshHostPoint where = this->Locator.Project(&x.x, this->Points.HostFace[global]);
-  Local local{ global, x, Vec(this->Locator.FaceNormal(where.Face)), where.Face, 0 };
+  Vec normal;
+  this->Locator.Normal(where.Face, where.Bary, &normal.x);
+  Local local{ global, x, normal, where.Face, 0 };
   const int id = static_cast<int>(this->Locals.size());
   this->Locals.push_back(local);
   this->GlobalToLocal[global] = id;
@@ -628,7 +630,8 @@ bool Front::TrySide(int side)
   const Vec m = (pa.X + pb.X) * 0.5;
   // F5: host normal at the midpoint, on this patch.
   const vtkRemeshHostPoint mid = this->Locator.Project(&m.x, pa.Face);
-  Vec n = Vec(this->Locator.FaceNormal(mid.Face));
+  Vec n;
+  this->Locator.Normal(mid.Face, mid.Bary, &n.x);
   const Vec t = (pb.X - pa.X) * (1.0 / length);
   Vec d = n.Cross(t).Unit();
   if (d.Norm() == 0.0)
@@ -694,7 +697,7 @@ bool Front::TrySide(int side)
     projected = this->Locator.Project(&ideal.x, mid.Face);
     const Vec x(projected.X);
     // The projection must stay on the left of the side and near the ideal point.
-    projectedValid = (x - m).Dot(d) > 0.0 && (x - ideal).Norm() < 0.75 * r;
+    projectedValid = (x - m).Dot(d) > 0.0 && (x - ideal).Norm() < (level < 2 ? 0.75 : 1.0) * r;
     if (projectedValid && this->Valid(s.A, s.B, -1, x, n, t, d, m, r, level, side))
     {
       this->Accept(side, this->NewPoint(projected));

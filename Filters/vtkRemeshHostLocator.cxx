@@ -62,6 +62,68 @@ const double* vtkRemeshHostLocator::FaceNormal(vtkIdType face) const
 }
 
 //------------------------------------------------------------------------------
+void vtkRemeshHostLocator::Normal(vtkIdType face, const double bary[3], double normal[3])
+{
+  if (this->VertexSlot.empty())
+  {
+    this->VertexSlot.assign(this->Host.GetNumberOfPoints(), -1);
+    vtkIdType slots = 0;
+    for (vtkIdType f : this->Faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        vtkIdType& slot = this->VertexSlot[this->Host.Triangles[3 * f + k]];
+        slot = slot < 0 ? slots++ : slot;
+      }
+    }
+    this->VertexNormals.assign(3 * static_cast<std::size_t>(slots), 0.0);
+    for (vtkIdType f : this->Faces)
+    {
+      const double* n = this->Host.GetFaceNormal(f);
+      const double area = this->Host.FaceAreas[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        double* v =
+          this->VertexNormals.data() + 3 * this->VertexSlot[this->Host.Triangles[3 * f + k]];
+        for (int c = 0; c < 3; ++c)
+        {
+          v[c] += area * n[c];
+        }
+      }
+    }
+  }
+  const double* own = this->Host.GetFaceNormal(face);
+  double sum[3] = { 0, 0, 0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    const vtkIdType slot = this->VertexSlot[this->Host.Triangles[3 * face + k]];
+    if (slot < 0)
+    {
+      continue; // a face of another patch (should not happen)
+    }
+    const double* v = this->VertexNormals.data() + 3 * slot;
+    const double length = std::sqrt(Dot(v, v));
+    for (int c = 0; c < 3 && length > 0.0; ++c)
+    {
+      sum[c] += bary[k] * v[c] / length;
+    }
+  }
+  const double length = std::sqrt(Dot(sum, sum));
+  // A normal that turns against the face's own (a fold) is not trusted.
+  if (!(length > 0.0) || Dot(sum, own) <= 0.0)
+  {
+    normal[0] = own[0];
+    normal[1] = own[1];
+    normal[2] = own[2];
+    return;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    normal[c] = sum[c] / length;
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::Evaluate(vtkIdType face, const double bary[3], double x[3]) const
 {
   const vtkIdType* t = this->Host.Triangles.data() + 3 * face;

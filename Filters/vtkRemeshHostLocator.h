@@ -67,6 +67,12 @@ public:
   /// The unit normal of a host face.
   const double* FaceNormal(vtkIdType face) const;
 
+  /// The patch's smooth normal at barycentric coordinates `bary` of `face`:
+  /// area-weighted vertex normals of this patch's faces only (so a ridge
+  /// point gets the normal of this side), interpolated and normalised. Far
+  /// less noisy than single face normals on scans and sliver tessellations.
+  void Normal(vtkIdType face, const double bary[3], double normal[3]);
+
   /// The point at barycentric coordinates `bary` of `face`.
   void Evaluate(vtkIdType face, const double bary[3], double x[3]) const;
 
@@ -89,7 +95,9 @@ private:
   const vtkRemeshHostSurface& Host;
   const std::vector<vtkIdType>& FacePatch;
   vtkIdType Patch;
-  std::vector<vtkIdType> Faces; ///< the patch's host faces (octree cell -> host face)
+  std::vector<vtkIdType> Faces;      ///< the patch's host faces (octree cell -> host face)
+  std::vector<double> VertexNormals; ///< 3 per patch vertex, built on first use
+  std::vector<vtkIdType> VertexSlot; ///< host vertex -> patch vertex (or -1)
   vtkSmartPointer<vtkCellLocator> Octree;
   Counts QueryCounts;
 };

@@ -1,0 +1,511 @@
+#!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""Remesh sweep: quality, validity, fidelity and speed of surface-remesh.
+
+    /usr/bin/python3 bench/remesh_sweep.py [--data DIR] [--defects]
+        [--max-bytes N] [--only REGEX] [--relative R1,R2,...] [--timeout S]
+        [--tool PATH] [--out-dir DIR] [--threads N] [--json FILE]
+
+A measurement, not a test: it always exits 0 (2 on wrong arguments).
+
+For every surface file (.stl .obj .obj.gz .ply .vtp .vtk) under ``--data``
+(default ``../shared/data`` next to the repository; the ``defects/`` subfolder
+only with ``--defects``; files larger than ``--max-bytes`` are skipped;
+``--only REGEX`` keeps the files whose relative path matches) the tool runs
+once as the reference::
+
+    surface-remesh FILE PREP.vtp --features-only --quiet --report PREP.json
+
+which writes the prepared input surface (merged, cleaned triangles), and
+then once per relative edge length R of ``--relative`` (default 0.01,0.02)::
+
+    surface-remesh FILE OUT.vtp --relative-edge-length R --quiet --report OUT.json
+
+One process at a time; each is killed after ``--timeout`` seconds.  Outputs
+go to ``--out-dir`` (default /tmp/dsr-sweep).  One table row per file and R:
+
+file, rel   input path (relative to --data) and R.
+tris        output.triangles from the report.
+meanQ       quality.mean_quality (report).
+minAng      quality.minimum_angle in degrees (report).
+maxAng      quality.maximum_angle in degrees (report).
+q<0.5       quality.low_quality_fraction: fraction of triangles with q < 0.5.
+band        quality.edges_in_band: fraction of edges whose length is in the
+            tool's accepted band around the target h.
+bnd o/i     boundary edges (edges of one face) of the output / of the
+            prepared input, counted here from the two files.
+chi o/i     Euler characteristic V - E + F of the output / of the prepared
+            input (whole mesh, unused points dropped), counted here.
+dmax/h      maximum distance of the output's (used) points to the prepared
+            input surface (vtkCellLocator.FindClosestPoint), divided by
+            h = quality.target_edge_length.
+dmean/h     mean of the same distances, divided by h.
+tri/s       output triangles / (timings_s.prepare + features + lines + mesh
+            + assembly): the filter's throughput, without reading/writing.
+valid       "yes" when every check below holds, else the name of the first
+            check that failed; "-" when the run produced no output.
+status      ok; FAIL (first 60 characters of the tool's error message, or
+            the exit status); TIMEOUT; CRASH (signal N) for a negative return
+            code.
+
+Validity, measured from the output .vtp with vtkmodules + numpy, in this
+order (the name is what the valid column shows):
+
+triangles   every cell is a polygon with 3 point ids, in range.
+manifold    no edge has more than 2 faces; checked only where the prepared
+            input is edge-manifold (else n/a).
+oriented    every edge with 2 faces is used once in each direction; checked
+            only where the prepared input is consistently oriented itself
+            (else n/a; the tool repairs orientation, so this is the normal
+            case).
+boundary    the output is closed (0 boundary edges) exactly when the prepared
+            input is closed.
+euler       chi of the output equals chi of the prepared input (genus and
+            component count kept).
+degenerate  every triangle has area > 1e-12 * h^2.
+
+If the reference run fails, the checks that compare with it are n/a and
+valid reads "no-ref" when the rest holds.
+
+The summary gives the number of runs, how many were ok and valid, the
+median meanQ over valid runs, the median tri/s over ok runs, the files with a
+failed run, and (the important ones) the runs that exited 0 but whose output
+failed a validity check.  ``--json FILE`` writes every row (with the full
+report and all check results) and the summary.
+"""
+
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkCellLocator
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SURFACE_SUFFIXES = (".stl", ".obj", ".obj.gz", ".ply", ".vtp", ".vtk")
+ERROR_PREFIX = "surface-remesh: error: "
+CHECKS = ("triangles", "manifold", "oriented", "boundary", "euler", "degenerate")
+SPEED_TIMINGS = ("prepare", "features", "lines", "mesh", "assembly")
+DEGENERATE_AREA = 1e-12  # times h^2
+
+
+# --------------------------------------------------------------------------
+# Files and runs
+
+
+def surface_files(root, with_defects, max_bytes, only):
+    """(kept, skipped) relative paths of the surfaces under root, sorted."""
+    kept, skipped = [], []
+    pattern = re.compile(only) if only else None
+    for folder, dirs, files in os.walk(root):
+        dirs.sort()
+        if not with_defects and os.path.relpath(folder, root) == ".":
+            dirs[:] = [d for d in dirs if d != "defects"]
+        for name in sorted(files):
+            if not name.lower().endswith(SURFACE_SUFFIXES):
+                continue
+            path = os.path.join(folder, name)
+            relative = os.path.relpath(path, root)
+            if pattern and not pattern.search(relative):
+                continue
+            size = os.path.getsize(path)
+            if size > max_bytes:
+                skipped.append((relative, size))
+            else:
+                kept.append(relative)
+    return sorted(kept), sorted(skipped)
+
+
+def run_tool(command, timeout):
+    """Run one tool process; return (status, message, wall seconds)."""
+    start = time.monotonic()
+    try:
+        done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              stdin=subprocess.DEVNULL, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return "TIMEOUT", "no exit after %g s" % timeout, time.monotonic() - start
+    wall = time.monotonic() - start
+    if done.returncode < 0:
+        return "CRASH", "signal %d" % -done.returncode, wall
+    if done.returncode != 0:
+        stderr = done.stderr.decode("utf-8", "replace")
+        errors = [line[len(ERROR_PREFIX):] for line in stderr.splitlines() if line.startswith(ERROR_PREFIX)]
+        message = errors[0] if errors else "exit %d: %s" % (done.returncode, stderr.strip()[:200])
+        return "FAIL", message, wall
+    return "ok", "", wall
+
+
+def remove_stale(*paths):
+    for path in paths:
+        if os.path.exists(path):
+            os.remove(path)
+
+
+def load_json(path):
+    try:
+        with open(path) as handle:
+            return json.load(handle)
+    except (OSError, ValueError):
+        return None
+
+
+# --------------------------------------------------------------------------
+# Mesh analysis (independent of the tool)
+
+
+def read_vtp(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    if reader.GetErrorCode():
+        raise RuntimeError("cannot read %s" % path)
+    return reader.GetOutput()
+
+
+def topology(surface):
+    """Counts and flags of a polydata; triangles=None when not all triangles."""
+    points = surface.GetNumberOfPoints()
+    cells = surface.GetNumberOfCells()
+    info = {"cells": cells, "non_polygon_cells": cells - surface.GetNumberOfPolys()}
+    polys = surface.GetPolys()
+    offsets = vtk_to_numpy(polys.GetOffsetsArray()).astype(np.int64)
+    connectivity = vtk_to_numpy(polys.GetConnectivityArray()).astype(np.int64)
+    sizes = np.diff(offsets)
+    info["non_triangles"] = int((sizes != 3).sum())
+    bad_ids = connectivity.size and (connectivity.min() < 0 or connectivity.max() >= points)
+    info["bad_ids"] = bool(bad_ids)
+    if info["non_polygon_cells"] or info["non_triangles"] or bad_ids or cells == 0:
+        info["triangles"] = None
+        return info
+    triangles = connectivity.reshape(-1, 3)
+    info["triangles"] = triangles
+
+    # Directed edges a -> b of every triangle, grouped by undirected edge.
+    a = triangles.ravel()
+    b = triangles[:, [1, 2, 0]].ravel()
+    keys = np.minimum(a, b) * points + np.maximum(a, b)
+    forward = (a < b).astype(np.int64)
+    order = np.argsort(keys, kind="stable")
+    keys, forward = keys[order], forward[order]
+    starts = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
+    faces = np.diff(np.r_[starts, keys.size])
+    forwards = np.add.reduceat(forward, starts)
+    two = faces == 2
+    used = np.unique(triangles)
+
+    info["vertices"] = int(used.size)
+    info["edges"] = int(starts.size)
+    info["faces"] = int(triangles.shape[0])
+    info["euler"] = info["vertices"] - info["edges"] + info["faces"]
+    info["boundary_edges"] = int((faces == 1).sum())
+    info["non_manifold_edges"] = int((faces > 2).sum())
+    info["misoriented_edges"] = int((two & (forwards != 1)).sum())
+    info["used_points"] = used
+    return info
+
+
+def triangle_areas(surface, triangles):
+    xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
+    p, q, r = xyz[triangles[:, 0]], xyz[triangles[:, 1]], xyz[triangles[:, 2]]
+    return 0.5 * np.linalg.norm(np.cross(q - p, r - p), axis=1)
+
+
+class Reference:
+    """The prepared input of one file: its topology and a cell locator."""
+
+    def __init__(self, path):
+        self.surface = read_vtp(path)
+        self.info = topology(self.surface)
+        if self.info["triangles"] is None:
+            raise RuntimeError("prepared input is not a triangle mesh")
+        self.locator = vtkCellLocator()
+        self.locator.SetDataSet(self.surface)
+        self.locator.BuildLocator()
+
+    def distances(self, xyz):
+        """Distance of every row of xyz to the prepared surface."""
+        closest = [0.0, 0.0, 0.0]
+        cell, sub, dist2 = reference(0), reference(0), reference(0.0)
+        out = np.empty(len(xyz))
+        find = self.locator.FindClosestPoint
+        for i, point in enumerate(xyz.tolist()):
+            find(point, closest, cell, sub, dist2)
+            out[i] = float(dist2)
+        return np.sqrt(out)
+
+
+def validate(output_path, ref, h):
+    """Check the output against the reference; return a dict of results."""
+    surface = read_vtp(output_path)
+    info = topology(surface)
+    result = {"checks": {}, "topology": {k: v for k, v in info.items()
+                                         if k not in ("triangles", "used_points")}}
+    checks = result["checks"]
+    triangles = info["triangles"]
+    if triangles is None:
+        checks["triangles"] = False
+        result["valid"] = "triangles"
+        return result
+    checks["triangles"] = True
+    ref_info = ref.info if ref else None
+
+    if ref_info is None or ref_info["non_manifold_edges"]:
+        checks["manifold"] = None
+    else:
+        checks["manifold"] = info["non_manifold_edges"] == 0
+    if ref_info is None or ref_info["misoriented_edges"]:
+        checks["oriented"] = None
+    else:
+        checks["oriented"] = info["misoriented_edges"] == 0
+    if ref_info is None:
+        checks["boundary"] = checks["euler"] = None
+    else:
+        checks["boundary"] = (info["boundary_edges"] == 0) == (ref_info["boundary_edges"] == 0)
+        checks["euler"] = info["euler"] == ref_info["euler"]
+    areas = triangle_areas(surface, triangles)
+    result["min_area_over_h2"] = float(areas.min() / (h * h)) if h else None
+    checks["degenerate"] = bool(h) and bool((areas > DEGENERATE_AREA * h * h).all())
+
+    patch = surface.GetCellData().GetArray("PatchId")
+    result["patch_ids"] = int(np.unique(vtk_to_numpy(patch)).size) if patch is not None else None
+
+    if ref is not None and h:
+        xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)[info["used_points"]]
+        distances = ref.distances(xyz)
+        result["dmax_h"] = float(distances.max() / h)
+        result["dmean_h"] = float(distances.mean() / h)
+
+    failed = [name for name in CHECKS if checks.get(name) is False]
+    if failed:
+        result["valid"] = failed[0]
+    elif ref is None:
+        result["valid"] = "no-ref"
+    else:
+        result["valid"] = "yes"
+    return result
+
+
+# --------------------------------------------------------------------------
+# Table
+
+
+def fmt(value, spec):
+    return "-" if value is None else spec % value
+
+
+COLUMNS = [  # header, width, row -> text
+    ("rel", 5, lambda r: "%g" % r["relative"]),
+    ("tris", 8, lambda r: fmt(r.get("triangles"), "%d")),
+    ("meanQ", 6, lambda r: fmt(r.get("mean_quality"), "%.3f")),
+    ("minAng", 6, lambda r: fmt(r.get("minimum_angle"), "%.1f")),
+    ("maxAng", 6, lambda r: fmt(r.get("maximum_angle"), "%.1f")),
+    ("q<0.5", 6, lambda r: fmt(r.get("low_quality_fraction"), "%.4f")),
+    ("band", 5, lambda r: fmt(r.get("edges_in_band"), "%.3f")),
+    ("bnd o/i", 11, lambda r: "%s/%s" % (fmt(r.get("boundary_out"), "%d"), fmt(r.get("boundary_in"), "%d"))),
+    ("chi o/i", 9, lambda r: "%s/%s" % (fmt(r.get("euler_out"), "%d"), fmt(r.get("euler_in"), "%d"))),
+    ("dmax/h", 8, lambda r: fmt(r.get("dmax_h"), "%.3g")),
+    ("dmean/h", 8, lambda r: fmt(r.get("dmean_h"), "%.3g")),
+    ("tri/s", 8, lambda r: fmt(r.get("triangles_per_s"), "%.0f")),
+    ("valid", 10, lambda r: r.get("valid") or "-"),
+]
+
+
+def status_text(row):
+    if row["status"] == "FAIL":
+        return "FAIL (%s)" % row["message"][:60]
+    if row["status"] == "CRASH":
+        return "CRASH (%s)" % row["message"]
+    return row["status"]
+
+
+def print_row(name, name_width, cells):
+    print("%s  %s" % (name.ljust(name_width), "  ".join(cells)))
+    sys.stdout.flush()
+
+
+# --------------------------------------------------------------------------
+# One file
+
+
+def stem_of(relative):
+    return relative.replace(os.sep, "__").replace(".", "_")
+
+
+def prepare_reference(args, relative):
+    """Run --features-only; return (Reference or None, problem text)."""
+    stem = os.path.join(args.out_dir, stem_of(relative) + "__prepared")
+    output, report = stem + ".vtp", stem + ".json"
+    remove_stale(output, report)
+    command = [args.tool, os.path.join(args.data, relative), output, "--features-only", "--quiet",
+               "--report", report] + args.tool_extra
+    status, message, _ = run_tool(command, args.timeout)
+    if status != "ok":
+        return None, "%s %s" % (status, message)
+    try:
+        return Reference(output), ""
+    except Exception as error:  # unreadable or odd reference: compare nothing
+        return None, str(error)
+
+
+def remesh(args, relative, relative_length, ref, ref_problem):
+    """Run one remesh and measure it; return the row dict."""
+    stem = os.path.join(args.out_dir, "%s__r%g" % (stem_of(relative), relative_length))
+    output, report_path = stem + ".vtp", stem + ".json"
+    remove_stale(output, report_path)
+    command = [args.tool, os.path.join(args.data, relative), output, "--relative-edge-length",
+               "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra
+    status, message, wall = run_tool(command, args.timeout)
+    row = {"file": relative, "relative": relative_length, "status": status, "message": message,
+           "wall_s": wall, "command": command, "reference_problem": ref_problem or None}
+    if ref is not None:
+        row["boundary_in"] = ref.info["boundary_edges"]
+        row["euler_in"] = ref.info["euler"]
+    if status != "ok":
+        return row
+    report = load_json(report_path)
+    row["report"] = report
+    if report is None:
+        row["valid"] = "report"
+        return row
+    quality = report.get("quality", {})
+    timings = report.get("timings_s", {})
+    row["triangles"] = report.get("output", {}).get("triangles")
+    for key in ("mean_quality", "minimum_angle", "maximum_angle", "low_quality_fraction", "edges_in_band",
+                "target_edge_length"):
+        row[key] = quality.get(key)
+    seconds = sum(timings.get(key, 0.0) for key in SPEED_TIMINGS)
+    if row["triangles"] is not None and seconds > 0:
+        row["triangles_per_s"] = row["triangles"] / seconds
+    h = row["target_edge_length"]
+    try:
+        checked = validate(output, ref, h)
+    except Exception as error:  # a reader failing is an invalid output too
+        checked = {"valid": "unreadable", "error": str(error), "checks": {}}
+    row.update(checked)
+    topo = checked.get("topology", {})
+    row["boundary_out"] = topo.get("boundary_edges")
+    row["euler_out"] = topo.get("euler")
+    return row
+
+
+# --------------------------------------------------------------------------
+
+
+def parse_bytes(text):
+    match = re.fullmatch(r"\s*([0-9.]+)\s*([kKmMgG]?)[bB]?\s*", text)
+    if not match:
+        raise argparse.ArgumentTypeError("not a size: %r (e.g. 6000000, 500k, 6M)" % text)
+    scale = {"": 1, "k": 10 ** 3, "m": 10 ** 6, "g": 10 ** 9}[match.group(2).lower()]
+    return int(float(match.group(1)) * scale)
+
+
+def parse_relative(text):
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError("not a comma-separated list of numbers: %r" % text)
+    if not values or any(not 0 < v < 1 for v in values):
+        raise argparse.ArgumentTypeError("relative edge lengths must be in (0, 1): %r" % text)
+    return values
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--data", default=os.path.normpath(os.path.join(REPO, "..", "shared", "data")),
+                        help="folder searched recursively for surfaces (default: %(default)s)")
+    parser.add_argument("--defects", action="store_true", help="include the defects/ subfolder")
+    parser.add_argument("--max-bytes", type=parse_bytes, default=6 * 10 ** 6,
+                        help="skip files larger than this (default: 6M = 6000000 bytes)")
+    parser.add_argument("--only", default=None, help="only files whose relative path matches this regex")
+    parser.add_argument("--relative", type=parse_relative, default=parse_relative("0.01,0.02"),
+                        help="comma-separated relative edge lengths (default: 0.01,0.02)")
+    parser.add_argument("--timeout", type=float, default=120.0, help="seconds per run (default: %(default)s)")
+    parser.add_argument("--tool", default=os.path.join(REPO, "build", "bin", "surface-remesh"),
+                        help="surface-remesh executable (default: %(default)s)")
+    parser.add_argument("--out-dir", default="/tmp/dsr-sweep", help="scratch folder (default: %(default)s)")
+    parser.add_argument("--threads", type=int, default=0, help="pass --threads N to the tool (default: all)")
+    parser.add_argument("--json", default=None, help="also write all rows and the summary to this JSON file")
+    args = parser.parse_args(argv)
+    if args.only:
+        try:
+            re.compile(args.only)
+        except re.error as error:
+            parser.error("--only: %s" % error)
+    if args.timeout <= 0:
+        parser.error("--timeout must be > 0")
+    args.data = os.path.abspath(args.data)
+    args.tool = os.path.abspath(args.tool)
+    if not os.access(args.tool, os.X_OK):
+        parser.error("--tool %s is not an executable" % args.tool)
+    if not os.path.isdir(args.data):
+        parser.error("--data %s is not a folder" % args.data)
+    args.tool_extra = ["--threads", str(args.threads)] if args.threads else []
+    os.makedirs(args.out_dir, exist_ok=True)
+
+    start = time.monotonic()
+    files, skipped = surface_files(args.data, args.defects, args.max_bytes, args.only)
+    for relative, size in skipped:
+        print("skipped (%d bytes > --max-bytes %d): %s" % (size, args.max_bytes, relative))
+    name_width = max([len(f) for f in files] + [4])
+    print_row("file", name_width, [h.rjust(w) for h, w, _ in COLUMNS] + ["status"])
+
+    rows = []
+    for relative in files:
+        ref, ref_problem = prepare_reference(args, relative)
+        if ref_problem:
+            print("reference (--features-only) of %s: %s" % (relative, ref_problem))
+        for relative_length in args.relative:
+            row = remesh(args, relative, relative_length, ref, ref_problem)
+            rows.append(row)
+            print_row(relative, name_width, [get(row).rjust(w) for _, w, get in COLUMNS] + [status_text(row)])
+        del ref
+    elapsed = time.monotonic() - start
+
+    ok = [r for r in rows if r["status"] == "ok"]
+    valid = [r for r in ok if r.get("valid") == "yes"]
+    qualities = [r["mean_quality"] for r in valid if r.get("mean_quality") is not None]
+    speeds = [r["triangles_per_s"] for r in ok if r.get("triangles_per_s") is not None]
+    failing = sorted({r["file"] for r in rows if r["status"] != "ok"})
+    invalid_ok = [r for r in ok if r.get("valid") not in ("yes", "no-ref")]
+    summary = {
+        "runs": len(rows), "ok": len(ok), "valid": len(valid),
+        "median_mean_quality_valid": statistics.median(qualities) if qualities else None,
+        "median_triangles_per_s": statistics.median(speeds) if speeds else None,
+        "failing_files": failing,
+        "exit0_invalid": ["%s @ %g: %s" % (r["file"], r["relative"], r["valid"]) for r in invalid_ok],
+        "skipped": [s[0] for s in skipped], "elapsed_s": elapsed,
+    }
+    print()
+    print("runs: %d   ok: %d   valid: %d   (%d files x %d sizes, %.1f s)"
+          % (len(rows), len(ok), len(valid), len(files), len(args.relative), elapsed))
+    print("median mean quality (valid runs): %s" % fmt(summary["median_mean_quality_valid"], "%.4f"))
+    print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
+    print("failing files (%d): %s" % (len(failing), ", ".join(failing) if failing else "none"))
+    for r in rows:
+        if r["status"] != "ok":
+            print("  %s @ %g: %s %s" % (r["file"], r["relative"], r["status"], r["message"]))
+    print("exit 0 but invalid (%d):%s" % (len(invalid_ok), "" if invalid_ok else " none"))
+    for r in invalid_ok:
+        t = r.get("topology", {})
+        print("  %s @ %g: %s (boundary %s/%s, chi %s/%s, non-manifold %s, misoriented %s, min area/h^2 %s)"
+              % (r["file"], r["relative"], r["valid"], r.get("boundary_out"), r.get("boundary_in"),
+                 r.get("euler_out"), r.get("euler_in"), t.get("non_manifold_edges"),
+                 t.get("misoriented_edges"), fmt(r.get("min_area_over_h2"), "%.3g")))
+    if args.json:
+        with open(args.json, "w") as handle:
+            json.dump({"rows": rows, "summary": summary}, handle, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
