@@ -157,7 +157,9 @@ public:
   }
 
   bool Seed();
-  void AddSide(vtkIdType a, vtkIdType b, bool closeReverse = true);
+  void AddSide(vtkIdType a, vtkIdType b, bool initial = false);
+  void MeshEdge(vtkIdType p, vtkIdType q);
+  void UnmeshEdge(vtkIdType p, vtkIdType q);
   bool Advance(vtkIdType maximumTriangles);
   bool Reopen(double radius);
   std::string CloseHoles();
@@ -232,6 +234,8 @@ private:
   /// Directed edges of this patch's triangles: a new triangle may not repeat
   /// one (that would stack two triangles on one side of an edge).
   std::unordered_set<std::uint64_t> UsedEdges;
+  /// Undirected edges of the patch's lines (its initial sides).
+  std::unordered_set<std::uint64_t> LineEdges;
 
 public:
   static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
@@ -375,20 +379,16 @@ void Front::Push(int side)
 }
 
 //------------------------------------------------------------------------------
-void Front::AddSide(vtkIdType ga, vtkIdType gb, bool closeReverse)
+void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
 {
   const int a = this->LocalOf(ga), b = this->LocalOf(gb);
   if (a == b)
   {
     return;
   }
-  // Initial sides never close each other: the two sides of a line inside the
-  // patch (a slit) are both part of the front.
-  auto reverse = this->SideLookup.find(this->Key(b, a));
-  if (closeReverse && reverse != this->SideLookup.end() && this->Sides[reverse->second].Alive)
+  if (initial)
   {
-    this->KillSide(reverse->second); // the two sides close each other
-    return;
+    this->LineEdges.insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
   }
   if (this->SideLookup.count(this->Key(a, b)))
   {
@@ -402,6 +402,41 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool closeReverse)
   ++this->Locals[b].Degree;
   this->SideGrid[this->CellKey((this->Locals[a].X + this->Locals[b].X) * 0.5)].push_back(id);
   this->Push(id);
+}
+
+//------------------------------------------------------------------------------
+void Front::MeshEdge(vtkIdType p, vtkIdType q)
+{
+  // A new triangle has the edge p -> q with itself on the left: a live side
+  // (p, q) is filled; otherwise the region across the edge is unmeshed and the
+  // edge becomes the side (q, p).
+  auto live = this->SideLookup.find(this->Key(this->LocalOf(p), this->LocalOf(q)));
+  if (live != this->SideLookup.end())
+  {
+    this->KillSide(live->second);
+  }
+  else
+  {
+    this->AddSide(q, p);
+  }
+}
+
+//------------------------------------------------------------------------------
+void Front::UnmeshEdge(vtkIdType p, vtkIdType q)
+{
+  // A removed triangle had the edge p -> q with itself on the left: its region
+  // merges with an unmeshed region across the edge (a live side (q, p)),
+  // except across a line, which always separates.
+  auto across = this->SideLookup.find(this->Key(this->LocalOf(q), this->LocalOf(p)));
+  if (across != this->SideLookup.end() &&
+      !this->LineEdges.count(EdgeKey(std::min(p, q), std::max(p, q))))
+  {
+    this->KillSide(across->second);
+  }
+  else
+  {
+    this->AddSide(p, q);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -463,9 +498,9 @@ bool Front::Seed()
   }
   this->AddTriangle(ids[0], ids[1], ids[2]);
   // The rest of the patch lies outside: the sides run the other way round.
-  this->AddSide(ids[0], ids[2]);
-  this->AddSide(ids[2], ids[1]);
-  this->AddSide(ids[1], ids[0]);
+  this->MeshEdge(ids[0], ids[1]);
+  this->MeshEdge(ids[1], ids[2]);
+  this->MeshEdge(ids[2], ids[0]);
   return true;
 }
 
@@ -612,8 +647,8 @@ void Front::Accept(int side, int c)
   const int a = this->Sides[side].A, b = this->Sides[side].B;
   this->AddTriangle(this->Locals[a].Global, this->Locals[b].Global, this->Locals[c].Global);
   this->KillSide(side);
-  this->AddSide(this->Locals[a].Global, this->Locals[c].Global);
-  this->AddSide(this->Locals[c].Global, this->Locals[b].Global);
+  this->MeshEdge(this->Locals[b].Global, this->Locals[c].Global);
+  this->MeshEdge(this->Locals[c].Global, this->Locals[a].Global);
 }
 
 //------------------------------------------------------------------------------
@@ -817,9 +852,9 @@ bool Front::Reopen(double radius)
   }
   for (const auto& t : removed)
   {
-    this->AddSide(t[0], t[1]);
-    this->AddSide(t[1], t[2]);
-    this->AddSide(t[2], t[0]);
+    this->UnmeshEdge(t[0], t[1]);
+    this->UnmeshEdge(t[1], t[2]);
+    this->UnmeshEdge(t[2], t[0]);
   }
   for (const auto& entry : this->SideLookup)
   {
@@ -875,10 +910,28 @@ std::string Front::CloseHoles()
       {
         break;
       }
+      // At a point where the front touches itself, follow the side that
+      // turns least clockwise from the way back: the hole stays on the left.
       int chosen = -1;
+      double bestTurn = 10.0;
+      const Local& at = this->Locals[next];
+      const Vec back = this->Locals[this->Sides[side].A].X - at.X;
+      const Vec u = (back - at.Normal * back.Dot(at.Normal)).Unit();
+      const Vec v = at.Normal.Cross(u);
       for (int candidate : it->second)
       {
-        chosen = (!used[candidate] && chosen < 0) ? candidate : chosen;
+        if (used[candidate])
+        {
+          continue;
+        }
+        const Vec w = this->Locals[this->Sides[candidate].B].X - at.X;
+        double turn = -std::atan2(w.Dot(v), w.Dot(u)); // clockwise angle from `back`
+        turn = turn <= 0.0 ? turn + 2.0 * vtkMath::Pi() : turn;
+        if (turn < bestTurn)
+        {
+          bestTurn = turn;
+          chosen = candidate;
+        }
       }
       if (chosen < 0)
       {
@@ -1026,7 +1079,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   }
   for (const auto& side : front)
   {
-    state.AddSide(side[0], side[1], false);
+    state.AddSide(side[0], side[1], true);
   }
   // The patch's area bounds the number of triangles the front can make.
   double area = 0.0;
