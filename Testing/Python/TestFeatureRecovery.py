@@ -44,7 +44,23 @@ def main():
     check(recovery.GetOutput().GetNumberOfPolys() == triangles.GetOutput().GetNumberOfPolys(),
           "sphere: every triangle kept")
 
-    passed = 9 - len(failures)
+    remesher = dsr.vtkDiscreteSurfaceRemesher()
+    remesher.SetInputConnection(triangles.GetOutputPort())
+    remesher.SetRelativeEdgeLength(0.08)
+    remesher.Update()
+    mesh = remesher.GetOutput()
+    check(mesh.GetNumberOfPolys() > 100, "sphere remeshed: %d triangles" % mesh.GetNumberOfPolys())
+    check(field(mesh, "MeanQuality") > 0.9, "sphere remeshed: mean quality > 0.9")
+    edges = {}
+    for c in range(mesh.GetNumberOfCells()):
+        ids = mesh.GetCell(c).GetPointIds()
+        for k in range(3):
+            a, b = ids.GetId(k), ids.GetId((k + 1) % 3)
+            edges[(a, b)] = edges.get((a, b), 0) + 1
+    closed = all(edges.get((b, a), 0) == 1 and n == 1 for (a, b), n in edges.items())
+    check(closed, "sphere remeshed: closed and consistently oriented")
+
+    passed = 12 - len(failures)
     print(f"{passed} passed, {len(failures)} failed")
     return 1 if failures else 0
 
