@@ -5,7 +5,7 @@
 
     /usr/bin/python3 bench/remesh_sweep.py [--data DIR] [--defects]
         [--max-bytes N] [--only REGEX] [--relative R1,R2,...] [--timeout S]
-        [--tool PATH] [--out-dir DIR] [--threads N] [--json FILE]
+        [--tool PATH] [--out-dir DIR] [--no-snapshot] [--threads N] [--json FILE]
 
 A measurement, not a test: it always exits 0 (2 on wrong arguments).
 
@@ -23,7 +23,12 @@ then once per relative edge length R of ``--relative`` (default 0.01,0.02)::
     surface-remesh FILE OUT.vtp --relative-edge-length R --quiet --report OUT.json
 
 One process at a time; each is killed after ``--timeout`` seconds.  Outputs
-go to ``--out-dir`` (default /tmp/dsr-sweep).  One table row per file and R:
+go to ``--out-dir`` (default /tmp/dsr-sweep).  Unless ``--no-snapshot``,
+the tool and the project libraries it loads (the remesher is in
+libvtkDiscreteSurfaceRemesherFilters.so) are first copied to OUT_DIR/tool and
+run from there, so that a rebuild during a long sweep cannot mix two builds;
+the first line names the copy (version, sha256 of each file).  One table row
+per file and R:
 
 file, rel   input path (relative to --data) and R.
 tris        output.triangles from the report.
@@ -76,9 +81,11 @@ report and all check results) and the summary.
 """
 
 import argparse
+import hashlib
 import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -125,14 +132,16 @@ def surface_files(root, with_defects, max_bytes, only):
     return sorted(kept), sorted(skipped)
 
 
-def run_tool(command, timeout):
+def run_tool(command, timeout, env):
     """Run one tool process; return (status, message, wall seconds)."""
     start = time.monotonic()
     try:
         done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              stdin=subprocess.DEVNULL, timeout=timeout)
+                              stdin=subprocess.DEVNULL, timeout=timeout, env=env)
     except subprocess.TimeoutExpired:
         return "TIMEOUT", "no exit after %g s" % timeout, time.monotonic() - start
+    except OSError as error:  # e.g. the executable is being relinked
+        return "FAIL", "cannot start the tool: %s" % error, time.monotonic() - start
     wall = time.monotonic() - start
     if done.returncode < 0:
         return "CRASH", "signal %d" % -done.returncode, wall
@@ -142,6 +151,54 @@ def run_tool(command, timeout):
         message = errors[0] if errors else "exit %d: %s" % (done.returncode, stderr.strip()[:200])
         return "FAIL", message, wall
     return "ok", "", wall
+
+
+SYSTEM_LIBRARY_DIRS = ("/lib/", "/lib64/", "/usr/")
+
+
+def project_libraries(tool):
+    """Shared libraries the tool loads from outside the system folders (ldd)."""
+    done = subprocess.run(["ldd", tool], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, check=True)
+    found = []
+    for line in done.stdout.decode("utf-8", "replace").splitlines():
+        match = re.search(r"=>\s*(/\S+)", line)
+        if match and not match.group(1).startswith(SYSTEM_LIBRARY_DIRS):
+            found.append(match.group(1))
+    return found
+
+
+def sha256(path):
+    with open(path, "rb") as handle:
+        return hashlib.sha256(handle.read()).hexdigest()
+
+
+def snapshot_tool(tool, folder):
+    """Copy the tool and its project libraries into folder; return (tool, env).
+
+    The copy runs with LD_LIBRARY_PATH on the copied libraries (the build's
+    RUNPATH gives way to it), so a rebuild during the sweep does not mix two
+    builds.  The copy's identity (sha256 of every file) goes to the summary.
+    """
+    bin_dir, lib_dir = os.path.join(folder, "bin"), os.path.join(folder, "lib")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(bin_dir)
+    os.makedirs(lib_dir)
+    libraries = project_libraries(tool)
+    copied = os.path.join(bin_dir, os.path.basename(tool))
+    shutil.copy2(tool, copied)
+    for library in libraries:
+        shutil.copy2(library, os.path.join(lib_dir, os.path.basename(library)))
+    env = dict(os.environ)
+    env["LD_LIBRARY_PATH"] = lib_dir + (":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
+    check = subprocess.run(["ldd", copied], stdout=subprocess.PIPE, env=env, check=True).stdout.decode()
+    for library in libraries:
+        if os.path.join(lib_dir, os.path.basename(library)) not in check:
+            raise RuntimeError("the copy does not load %s from %s" % (os.path.basename(library), lib_dir))
+    version = subprocess.run([copied, "--version"], stdout=subprocess.PIPE, env=env, check=True)
+    identity = {"source": tool, "version": version.stdout.decode().strip(), "files": {}}
+    for path in [copied] + [os.path.join(lib_dir, os.path.basename(x)) for x in libraries]:
+        identity["files"][os.path.basename(path)] = sha256(path)
+    return copied, env, identity
 
 
 def remove_stale(*paths):
@@ -345,9 +402,9 @@ def prepare_reference(args, relative):
     stem = os.path.join(args.out_dir, stem_of(relative) + "__prepared")
     output, report = stem + ".vtp", stem + ".json"
     remove_stale(output, report)
-    command = [args.tool, os.path.join(args.data, relative), output, "--features-only", "--quiet",
+    command = [args.run_tool, os.path.join(args.data, relative), output, "--features-only", "--quiet",
                "--report", report] + args.tool_extra
-    status, message, _ = run_tool(command, args.timeout)
+    status, message, _ = run_tool(command, args.timeout, args.env)
     if status != "ok":
         return None, "%s %s" % (status, message)
     try:
@@ -361,9 +418,9 @@ def remesh(args, relative, relative_length, ref, ref_problem):
     stem = os.path.join(args.out_dir, "%s__r%g" % (stem_of(relative), relative_length))
     output, report_path = stem + ".vtp", stem + ".json"
     remove_stale(output, report_path)
-    command = [args.tool, os.path.join(args.data, relative), output, "--relative-edge-length",
+    command = [args.run_tool, os.path.join(args.data, relative), output, "--relative-edge-length",
                "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra
-    status, message, wall = run_tool(command, args.timeout)
+    status, message, wall = run_tool(command, args.timeout, args.env)
     row = {"file": relative, "relative": relative_length, "status": status, "message": message,
            "wall_s": wall, "command": command, "reference_problem": ref_problem or None}
     if ref is not None:
@@ -433,6 +490,8 @@ def main(argv=None):
     parser.add_argument("--tool", default=os.path.join(REPO, "build", "bin", "surface-remesh"),
                         help="surface-remesh executable (default: %(default)s)")
     parser.add_argument("--out-dir", default="/tmp/dsr-sweep", help="scratch folder (default: %(default)s)")
+    parser.add_argument("--no-snapshot", action="store_true",
+                        help="run --tool in place instead of a copy taken at the start")
     parser.add_argument("--threads", type=int, default=0, help="pass --threads N to the tool (default: all)")
     parser.add_argument("--json", default=None, help="also write all rows and the summary to this JSON file")
     args = parser.parse_args(argv)
@@ -453,6 +512,16 @@ def main(argv=None):
     os.makedirs(args.out_dir, exist_ok=True)
 
     start = time.monotonic()
+    if args.no_snapshot:
+        args.run_tool, args.env, identity = args.tool, None, {"source": args.tool, "snapshot": False}
+    else:
+        try:
+            args.run_tool, args.env, identity = snapshot_tool(args.tool, os.path.join(args.out_dir, "tool"))
+        except (OSError, RuntimeError, subprocess.CalledProcessError) as error:
+            parser.error("cannot take a snapshot of %s: %s" % (args.tool, error))
+        print("tool: snapshot of %s in %s (%s; %s)"
+              % (args.tool, os.path.dirname(os.path.dirname(args.run_tool)), identity["version"],
+                 ", ".join("%s %s" % (name, digest[:12]) for name, digest in identity["files"].items())))
     files, skipped = surface_files(args.data, args.defects, args.max_bytes, args.only)
     for relative, size in skipped:
         print("skipped (%d bytes > --max-bytes %d): %s" % (size, args.max_bytes, relative))
@@ -484,6 +553,7 @@ def main(argv=None):
         "failing_files": failing,
         "exit0_invalid": ["%s @ %g: %s" % (r["file"], r["relative"], r["valid"]) for r in invalid_ok],
         "skipped": [s[0] for s in skipped], "elapsed_s": elapsed,
+        "tool": identity,
     }
     print()
     print("runs: %d   ok: %d   valid: %d   (%d files x %d sizes, %.1f s)"
