@@ -75,18 +75,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
   const vtkRemeshStatus status = stages.Execute(
     input, nullptr, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });
-  for (const auto& warning : stages.Warnings)
+  int result = 1;
+  if (!stages.Report(this, status, "Cannot remesh", result))
   {
-    vtkWarningMacro(<< warning);
-  }
-  if (!status.Ok)
-  {
-    vtkErrorMacro("Cannot remesh: " << status.Message << ".");
-    return 0;
-  }
-  if (stages.Aborted)
-  {
-    return 1;
+    return result;
   }
   const auto& host = stages.Host;
   const auto& patches = stages.Patches;

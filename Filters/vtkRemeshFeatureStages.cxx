@@ -9,10 +9,12 @@
 #include "vtkRemeshFeatureStages.h"
 
 #include "vtkNew.h"
+#include "vtkObject.h"
 #include "vtkPolyData.h"
 #include "vtkRemeshFeatureDetection.h"
 #include "vtkRemeshHostPreparation.h"
 #include "vtkRemeshPatchRecovery.h"
+#include "vtkSetGet.h"
 #include "vtkTimerLog.h"
 
 //------------------------------------------------------------------------------
@@ -128,4 +130,24 @@ vtkRemeshStatus vtkRemeshFeatureStages::Execute(vtkPolyData* input,
   this->Times.Patches = timer->GetElapsedTime();
   stop(0.85);
   return {};
+}
+
+//------------------------------------------------------------------------------
+bool vtkRemeshFeatureStages::Report(vtkObject* filter,
+  const vtkRemeshStatus& status,
+  const char* what,
+  int& result) const
+{
+  for (const auto& warning : this->Warnings)
+  {
+    vtkWarningWithObjectMacro(filter, << warning);
+  }
+  if (!status.Ok)
+  {
+    vtkErrorWithObjectMacro(filter, << what << ": " << status.Message << ".");
+    result = 0;
+    return false;
+  }
+  result = 1;
+  return !this->Aborted;
 }

@@ -22,6 +22,7 @@
 #include <string>     // for std::string
 #include <vector>     // for std::vector
 
+class vtkObject;
 class vtkPolyData;
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshFeatureStages
@@ -49,6 +50,14 @@ public:
   vtkRemeshStatus Execute(vtkPolyData* input,
     vtkPolyData* userLines,
     const std::function<bool(double)>& progress);
+
+  /// Shows the warnings and a failed status as messages of `filter` (error
+  /// text prefixed by `what`). True if the filter should go on; else
+  /// `result` is what RequestData returns (0 after an error, 1 on abort).
+  bool Report(vtkObject* filter,
+    const vtkRemeshStatus& status,
+    const char* what,
+    int& result) const;
 };
 
 #endif

@@ -100,18 +100,10 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
   const vtkRemeshStatus status = stages.Execute(
     input, userLines, [this](double fraction) { return this->ReportProgress(0.9 * fraction); });
-  for (const auto& warning : stages.Warnings)
+  int result = 1;
+  if (!stages.Report(this, status, "Cannot recover features", result))
   {
-    vtkWarningMacro(<< warning);
-  }
-  if (!status.Ok)
-  {
-    vtkErrorMacro("Cannot recover features: " << status.Message << ".");
-    return 0;
-  }
-  if (stages.Aborted)
-  {
-    return 1;
+    return result;
   }
   const auto& prepared = stages.Prepared;
   const auto& host = stages.Host;
