@@ -8,6 +8,7 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshAssembly.h"
@@ -15,6 +16,7 @@
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshSizingField.h"
+#include "vtkRemeshSurfaceOutput.h"
 #include "vtkTimerLog.h"
 #include "vtkVersionMacros.h"
 
@@ -110,11 +112,13 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // 3. An advancing front per patch, from its discretised boundary loops.
   timer->StartTimer();
   std::vector<vtkIdType> triangles, trianglePatch, triangleHost;
+  // One copy of the host points for the octrees of all patches.
+  const vtkSmartPointer<vtkPoints> hostPoints = vtkRemeshSurfaceOutput::HostPoints(host);
   vtkRemeshAdvancingFront::Counts frontCounts;
   vtkRemeshHostLocator::Counts locatorCounts;
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
-    vtkRemeshHostLocator locator(host, patches.FacePatch, patch);
+    vtkRemeshHostLocator locator(host, patches, patch, hostPoints);
     locator.WalkAcceptance = 0.5 * h;
     std::vector<std::array<vtkIdType, 2>> front;
     for (const auto& loop : patches.Loops[patch])

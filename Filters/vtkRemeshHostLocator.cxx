@@ -23,6 +23,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshSurfaceOutput.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,19 +38,16 @@ double Dot(const double a[3], const double b[3])
 
 //------------------------------------------------------------------------------
 vtkRemeshHostLocator::vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
-  const std::vector<vtkIdType>& facePatch,
-  vtkIdType patch)
+  const vtkRemeshPatches& patches,
+  vtkIdType patch,
+  vtkPoints* points)
   : Host(host)
-  , FacePatch(facePatch)
+  , FacePatch(patches.FacePatch)
   , Patch(patch)
+  , Faces(patches.PatchFaces.GetRow(patch),
+      patches.PatchFaces.GetRow(patch) + patches.PatchFaces.GetRowSize(patch))
+  , Points(points)
 {
-  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
-  {
-    if (facePatch[f] == patch)
-    {
-      this->Faces.push_back(f);
-    }
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -274,19 +272,17 @@ bool vtkRemeshHostLocator::Walk(const double x[3], vtkIdType start, vtkRemeshHos
 //------------------------------------------------------------------------------
 void vtkRemeshHostLocator::BuildOctree()
 {
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(this->Host.GetNumberOfPoints());
-  std::copy(this->Host.Points.begin(), this->Host.Points.end(), coordinates->GetPointer(0));
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
+  if (!this->Points)
+  {
+    this->Points = vtkRemeshSurfaceOutput::HostPoints(this->Host);
+  }
   vtkNew<vtkCellArray> polys;
   for (vtkIdType f : this->Faces)
   {
     polys->InsertNextCell(3, this->Host.Triangles.data() + 3 * f);
   }
   vtkNew<vtkPolyData> patch;
-  patch->SetPoints(points);
+  patch->SetPoints(this->Points);
   patch->SetPolys(polys);
   this->Octree = vtkSmartPointer<vtkCellLocator>::New();
   this->Octree->SetDataSet(patch);

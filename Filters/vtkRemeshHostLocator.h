@@ -28,6 +28,7 @@
 #include <vector> // for std::vector
 
 class vtkCellLocator;
+class vtkPoints;
 class vtkRemeshHostSurface;
 
 /// Where a point lands on the host.
@@ -50,10 +51,13 @@ public:
     vtkIdType BruteForce = 0;
   };
 
-  /// Locator over the faces of `patch`; `host` and `facePatch` must outlive it.
+  /// Locator over the faces of `patch` (from patches.PatchFaces); `host` and
+  /// `patches` must outlive it. `points` (the host's points as a vtkPoints,
+  /// shared by the locators of all patches) is built on demand when null.
   vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
-    const std::vector<vtkIdType>& facePatch,
-    vtkIdType patch);
+    const vtkRemeshPatches& patches,
+    vtkIdType patch,
+    vtkPoints* points = nullptr);
   ~vtkRemeshHostLocator();
   vtkRemeshHostLocator(const vtkRemeshHostLocator&) = delete;
   vtkRemeshHostLocator& operator=(const vtkRemeshHostLocator&) = delete;
@@ -98,6 +102,7 @@ private:
   std::vector<vtkIdType> Faces;      ///< the patch's host faces (octree cell -> host face)
   std::vector<double> VertexNormals; ///< 3 per patch vertex, built on first use
   std::vector<vtkIdType> VertexSlot; ///< host vertex -> patch vertex (or -1)
+  vtkSmartPointer<vtkPoints> Points;
   vtkSmartPointer<vtkCellLocator> Octree;
   Counts QueryCounts;
 };

@@ -43,7 +43,17 @@ void AddCount(vtkFieldData* fieldData, const char* name, double value)
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPoints> MakePoints(const vtkRemeshHostSurface& host)
+vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, vtkIdType size)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(size);
+  return array;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPoints> vtkRemeshSurfaceOutput::HostPoints(const vtkRemeshHostSurface& host)
 {
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
@@ -53,16 +63,6 @@ vtkSmartPointer<vtkPoints> MakePoints(const vtkRemeshHostSurface& host)
   points->SetData(coordinates);
   return points;
 }
-
-//------------------------------------------------------------------------------
-vtkSmartPointer<vtkIntArray> MakeIntArray(const char* name, vtkIdType size)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(size);
-  return array;
-}
-} // namespace
 
 //------------------------------------------------------------------------------
 bool vtkRemeshSurfaceOutput::RegionLabels(vtkPolyData* input,
@@ -102,7 +102,7 @@ std::vector<std::array<vtkIdType, 2>> vtkRemeshSurfaceOutput::MatchUserEdges(vtk
     return pairs;
   }
   vtkNew<vtkPolyData> hostPoints;
-  hostPoints->SetPoints(MakePoints(host));
+  hostPoints->SetPoints(HostPoints(host));
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(hostPoints);
   locator->BuildLocator();
@@ -149,7 +149,7 @@ void vtkRemeshSurfaceOutput::WriteSurface(vtkPolyData* input,
 {
   const vtkIdType numberOfPoints = host.GetNumberOfPoints();
   const vtkIdType numberOfFaces = host.GetNumberOfFaces();
-  output->SetPoints(MakePoints(host));
+  output->SetPoints(HostPoints(host));
 
   vtkNew<vtkIdTypeArray> offsets;
   offsets->SetNumberOfTuples(numberOfFaces + 1);

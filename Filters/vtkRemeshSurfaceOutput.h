@@ -14,6 +14,7 @@
 
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkRemeshTypes.h"                          // for the stage structs
+#include "vtkSmartPointer.h"                         // for vtkSmartPointer
 
 #include <array>  // for std::array
 #include <string> // for std::string
@@ -36,6 +37,9 @@ public:
     double Patches = 0.0;
     double Output = 0.0;
   };
+
+  /// The host's points as a vtkPoints (double), one copy.
+  static vtkSmartPointer<vtkPoints> HostPoints(const vtkRemeshHostSurface& host);
 
   /// Region label per prepared face from the input's cell array `name`
   /// (one component, any numeric type, rounded). False with a message if the
