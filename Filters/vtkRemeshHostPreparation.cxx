@@ -376,6 +376,22 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
   {
     vtkNew<vtkPolygon> polygon;
     vtkNew<vtkIdList> triangleIds;
+    // A cell is used if it has three points or more, all existing and finite.
+    auto accept = [&](const vtkIdType* ids, vtkIdType n)
+    {
+      if (n < 3)
+      {
+        ++counts.DegenerateFaces;
+        return false;
+      }
+      const int usable = Usable(ids, n, numberOfInputPoints, finite);
+      if (usable != 0)
+      {
+        ++(usable < 0 ? counts.InvalidFaces : counts.NonFiniteFaces);
+        return false;
+      }
+      return true;
+    };
     auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -383,15 +399,8 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
       const vtkIdType* ids;
       it->GetCurrentCell(n, ids);
       const vtkIdType cell = polyOffset + it->GetCurrentCellId();
-      if (n < 3)
+      if (!accept(ids, n))
       {
-        ++counts.DegenerateFaces;
-        continue;
-      }
-      const int usable = Usable(ids, n, numberOfInputPoints, finite);
-      if (usable != 0)
-      {
-        ++(usable < 0 ? counts.InvalidFaces : counts.NonFiniteFaces);
         continue;
       }
       const std::size_t before = triangles.size();
@@ -413,15 +422,8 @@ vtkRemeshPreparedSurface vtkRemeshHostPreparation::Execute(vtkPolyData* input) c
       const vtkIdType* ids;
       strips->GetCurrentCell(n, ids);
       const vtkIdType cell = stripOffset + strips->GetCurrentCellId();
-      if (n < 3)
+      if (!accept(ids, n))
       {
-        ++counts.DegenerateFaces;
-        continue;
-      }
-      const int usable = Usable(ids, n, numberOfInputPoints, finite);
-      if (usable != 0)
-      {
-        ++(usable < 0 ? counts.InvalidFaces : counts.NonFiniteFaces);
         continue;
       }
       ++counts.TriangulatedStrips;

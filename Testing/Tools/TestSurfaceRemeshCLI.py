@@ -541,17 +541,17 @@ class Suite:
         empty = write_bytes(self.path("empty_%s%s" % (name, suffix)), b"")
         return error_message(self.tool.run(empty, self.path("out.vtp"), "--features-only"))
 
-    def accepted_or_refused(self, path):
+    def accepted_or_refused(self, path, prefix="out_"):
         """No crash, no hang; exit 0 with a valid output or a clean exit-1 refusal."""
-        output = self.path("out_%s.vtp" % os.path.basename(path).replace(".", "_"))
+        output = self.path("%s%s.vtp" % (prefix, os.path.basename(path).replace(".", "_")))
         if os.path.exists(output):
             os.remove(output)
         result = self.tool.run(path, output, "--features-only")
         require_no_crash(result)
         if result.returncode == 0:
             data = require_valid_output(output)
-            return "accepted: %d triangles" % triangle_count(data)
-        return "refused: " + error_message(result)
+            return "accepted: %d triangles (%.2f s)" % (triangle_count(data), result.seconds)
+        return "refused: %s (%.2f s)" % (error_message(result), result.seconds)
 
     def format_truncated(self, name, suffix):
         with open(self.format_file(name, suffix), "rb") as handle:
@@ -699,17 +699,7 @@ class Suite:
     # -- shared data -------------------------------------------------------------
 
     def defect_file(self, relative):
-        path = self.need_shared(relative)
-        stem = os.path.basename(relative).replace(".", "_")
-        output = self.path("out_defect_%s.vtp" % stem)
-        if os.path.exists(output):
-            os.remove(output)
-        result = self.tool.run(path, output, "--features-only")
-        require_no_crash(result)
-        if result.returncode == 0:
-            data = require_valid_output(output)
-            return "accepted: %d triangles (%.2f s)" % (triangle_count(data), result.seconds)
-        return "refused: %s (%.2f s)" % (error_message(result), result.seconds)
+        return self.accepted_or_refused(self.need_shared(relative), prefix="out_defect_")
 
     def multi_solid_stl(self):
         relative = self.find_multi_solid_stl()
