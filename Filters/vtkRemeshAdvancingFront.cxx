@@ -802,6 +802,13 @@ bool Front::Valid(int a,
     {
       return false;
     }
+    // A front point on a new side (a slit's middle point under a chord
+    // between its ends): the side would pass through it.
+    if (!isNew &&
+      (SegmentDistance(q, a2, c2) < 1e-3 * scale || SegmentDistance(q, c2, b2) < 1e-3 * scale))
+    {
+      return false;
+    }
     if (isNew)
     {
       const double dx = q.x - c2.x, dy = q.y - c2.y;
@@ -1728,5 +1735,11 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   {
     return { false, problem };
   }
-  return CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
+  vtkRemeshStatus checked =
+    CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
+  if (!checked.Ok && dumpPrefix)
+  {
+    state.Dump(std::string(dumpPrefix) + std::to_string(this->Patch) + "_rejected.vtk");
+  }
+  return checked;
 }

@@ -6,9 +6,14 @@
  * Passes:
  *   1. segment counts: n = round(integral of ds / h) per line, at least 1
  *      (3 for a closed line); then every patch loop with fewer than three
- *      segments gets more on its longest line;
+ *      segments gets more on the line that bends most away from its chord
+ *      (else the longest), so that the loop encloses area: a fin triangle
+ *      on a non-manifold edge has two lines between the same two corners,
+ *      and splitting the straight one would give a front of zero area;
  *   2. points: corners once, then the inner points of every line at equal
- *      steps of the integral of 1/h, each on a host edge with its parameter.
+ *      steps of the integral of 1/h, each on a host edge with its parameter;
+ *      a line split only to open its loop takes its one inner point at its
+ *      host vertex farthest from the chord.
  */
 #include "vtkRemeshLineDiscretization.h"
 
@@ -66,6 +71,36 @@ void LocateAtVertex(const vtkRemeshHostSurface& host,
     bary[k] = corners[k] == vertex ? 1.0 : 0.0;
   }
 }
+
+//------------------------------------------------------------------------------
+// The inner vertex of a line farthest from its chord (index into Vertices,
+// 0 if the line has none) and that distance.
+std::size_t FarthestFromChord(
+  const vtkRemeshHostSurface& host, const std::vector<vtkIdType>& vertices, double& distance)
+{
+  distance = 0.0;
+  std::size_t farthest = 0;
+  const double* a = host.GetPoint(vertices.front());
+  const double* b = host.GetPoint(vertices.back());
+  const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+  for (std::size_t i = 1; i + 1 < vertices.size(); ++i)
+  {
+    const double* x = host.GetPoint(vertices[i]);
+    const double ax[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+    const double t = ab2 > 0.0
+      ? std::min(1.0, std::max(0.0, (ax[0] * ab[0] + ax[1] * ab[1] + ax[2] * ab[2]) / ab2))
+      : 0.0;
+    const double foot[3] = { a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2] };
+    const double d = Distance(x, foot);
+    if (d > distance)
+    {
+      distance = d;
+      farthest = i;
+    }
+  }
+  return farthest;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -95,20 +130,45 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     }
     segments[l] = std::max<vtkIdType>(line.Closed ? 3 : 1, std::llround(integral));
   }
-  for (const auto& patchLoops : patches.Loops)
+  // Loops of two or more lines first: a slit (one line out and back, as a
+  // non-manifold edge inside a patch) may split its straight line only after
+  // the fin on its other side has split its bent one.
+  std::vector<char> opened(numberOfLines, 0);
+  for (const bool slits : { false, true })
   {
-    for (const auto& loop : patchLoops)
+    for (const auto& patchLoops : patches.Loops)
     {
-      vtkIdType total = 0;
-      std::size_t longest = 0;
-      for (const auto& use : loop)
+      for (const auto& loop : patchLoops)
       {
-        total += segments[use.Line];
-        longest = lengths[use.Line] > lengths[loop[longest].Line] ? &use - loop.data() : longest;
-      }
-      if (total < 3 && !loop.empty())
-      {
-        segments[loop[longest].Line] += 3 - total;
+        const bool slit = std::all_of(loop.begin(), loop.end(),
+          [&](const vtkRemeshLineUse& use) { return use.Line == loop.front().Line; });
+        if (loop.empty() || slit != slits)
+        {
+          continue;
+        }
+        vtkIdType total = 0;
+        std::size_t longest = 0;
+        std::size_t bent = 0;
+        double bentMost = 0.0;
+        for (std::size_t k = 0; k < loop.size(); ++k)
+        {
+          const vtkIdType line = loop[k].Line;
+          total += segments[line];
+          longest = lengths[line] > lengths[loop[longest].Line] ? k : longest;
+          double deviation;
+          FarthestFromChord(host, features.Lines[line].Vertices, deviation);
+          if (deviation > bentMost)
+          {
+            bentMost = deviation;
+            bent = k;
+          }
+        }
+        if (total < 3)
+        {
+          const vtkIdType line = loop[bentMost > 0.0 ? bent : longest].Line;
+          segments[line] += 3 - total;
+          opened[line] = segments[line] == 2 && bentMost > 0.0;
+        }
       }
     }
   }
@@ -143,7 +203,17 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     }
     const double step = integral.back() / static_cast<double>(segments[l]);
     std::size_t i = 0;
-    for (vtkIdType s = 1; s < segments[l]; ++s)
+    if (opened[l])
+    {
+      double deviation;
+      const std::size_t k = FarthestFromChord(host, line.Vertices, deviation);
+      vtkIdType face;
+      double bary[3];
+      LocateOnEdge(host, line.Edges[k], line.Vertices[k], 0.0, face, bary);
+      ids.push_back(points.Add(host.GetPoint(line.Vertices[k]), face, bary,
+        vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
+    }
+    for (vtkIdType s = 1; s < segments[l] && !opened[l]; ++s)
     {
       const double target = step * static_cast<double>(s);
       while (i + 2 < integral.size() && integral[i + 1] < target)
