@@ -14,13 +14,15 @@ set(private_classes
   vtkRemeshImprovement
   vtkRemeshLineDiscretization
   vtkRemeshLinePruning
+  vtkRemeshLocalRemesher
   vtkRemeshPatchRecovery
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery)
 
 set(private_headers
   vtkRemeshSizingField.h
-  vtkRemeshTypes.h)
+  vtkRemeshTypes.h
+  vtkRemeshVector.h)
 
 vtk_module_add_module(DiscreteSurfaceRemesher::Filters
   CLASSES ${classes}

@@ -19,6 +19,7 @@
 #include "vtkRemeshImprovement.h"
 #include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshLinePruning.h"
+#include "vtkRemeshLocalRemesher.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkRemeshSurfaceRecovery.h"
@@ -198,6 +199,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   const vtkSmartPointer<vtkPoints> hostPoints = vtkRemeshSurfaceOutput::HostPoints(host);
   vtkRemeshAdvancingFront::Counts frontCounts;
   vtkIdType patchRetries = 0;
+  vtkRemeshLocalRemesher::Counts localCounts;
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
@@ -252,6 +254,30 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       if (result.Ok)
       {
         break;
+      }
+    }
+    if (!result.Ok)
+    {
+      // The front could not close: the patch is meshed from its host faces
+      // by local operations instead (always valid, of lower quality).
+      triangles.resize(3 * first);
+      points.Truncate(firstPoint);
+      vtkRemeshLocalRemesher remesher;
+      remesher.Patch = patch;
+      remesher.ExpectedEulerCharacteristic = euler;
+      const vtkRemeshStatus local = remesher.Execute(locator, host, stages.Features, patches,
+        linePoints, size, front, points, triangles, localCounts);
+      if (local.Ok)
+      {
+        vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
+                                 << " host faces): the advancing front could not close ("
+                                 << result.Message
+                                 << "); it was meshed from its host faces instead.");
+        result = local;
+      }
+      else
+      {
+        result.Message += "; meshing it from its host faces failed too: " + local.Message;
       }
     }
     if (!result.Ok)
@@ -373,6 +399,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "FrontEarClipped", static_cast<double>(frontCounts.EarClipped) },
     { "FrontReopened", static_cast<double>(frontCounts.Reopened) },
     { "FrontPatchRetries", static_cast<double>(patchRetries) },
+    { "LocalRemeshedPatches", static_cast<double>(localCounts.Patches) },
     { "PrunedDanglingLines", static_cast<double>(pruned) },
     { "DroppedDanglingLines", static_cast<double>(frontCounts.DroppedDanglingLines) },
     { "SuppressedRidgeEdges", static_cast<double>(suppressedRidges) },

@@ -37,6 +37,7 @@
 #include "vtkMath.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshSizingField.h"
+#include "vtkRemeshVector.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,38 +59,7 @@ const double LevelMaxAngle[Levels] = { 120.0, 140.0, 155.0, 168.0, 176.0 };
 const double LevelSearch[Levels] = { 1.5, 2.0, 2.5, 3.0, 3.5 };
 const double LevelMaxSide[Levels] = { 1.5, 1.8, 2.2, 2.6, 3.0 }; // x max(r, L)
 
-//------------------------------------------------------------------------------
-struct Vec
-{
-  double x, y, z;
-  Vec() = default;
-  Vec(double a, double b, double c)
-    : x(a)
-    , y(b)
-    , z(c)
-  {
-  }
-  explicit Vec(const double* p)
-    : x(p[0])
-    , y(p[1])
-    , z(p[2])
-  {
-  }
-  Vec operator+(const Vec& o) const { return { x + o.x, y + o.y, z + o.z }; }
-  Vec operator-(const Vec& o) const { return { x - o.x, y - o.y, z - o.z }; }
-  Vec operator*(double s) const { return { x * s, y * s, z * s }; }
-  double Dot(const Vec& o) const { return x * o.x + y * o.y + z * o.z; }
-  Vec Cross(const Vec& o) const
-  {
-    return { y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x };
-  }
-  double Norm() const { return std::sqrt(this->Dot(*this)); }
-  Vec Unit() const
-  {
-    const double n = this->Norm();
-    return n > 0.0 ? *this * (1.0 / n) : Vec(0, 0, 0);
-  }
-};
+using Vec = vtkRemeshVector;
 
 struct P2
 {
@@ -1585,12 +1555,14 @@ void Front::DropStaleSides()
     this->KillSide(side);
   }
 }
+} // namespace
+
 //------------------------------------------------------------------------------
 // The closed front's triangles of one patch must form a surface with the
 // patch's boundary and topology: every edge on two triangles that run along
 // it in opposite directions, except the initial sides, each on exactly one
 // triangle that runs along it; and V - E + F as on the input.
-vtkRemeshStatus CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& front,
+vtkRemeshStatus vtkRemeshAdvancingFront::CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& front,
   const std::vector<std::array<vtkIdType, 2>>& dropped,
   const std::vector<vtkIdType>& triangles,
   std::size_t first,
@@ -1650,7 +1622,6 @@ vtkRemeshStatus CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& fron
   }
   return {};
 }
-} // namespace
 
 //------------------------------------------------------------------------------
 vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,

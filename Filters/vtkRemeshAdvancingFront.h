@@ -59,6 +59,17 @@ public:
   /// Not checked when left at its default.
   long ExpectedEulerCharacteristic = VTK_LONG_MAX;
 
+  /// The triangles from `first` on must form a surface with the patch's
+  /// boundary and topology: every edge on two triangles that run along it in
+  /// opposite directions, except the sides of `front` (less `dropped`), each
+  /// on exactly one triangle that runs along it; and V - E + F = `expected`
+  /// (unless VTK_LONG_MAX).
+  static vtkRemeshStatus CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& front,
+    const std::vector<std::array<vtkIdType, 2>>& dropped,
+    const std::vector<vtkIdType>& triangles,
+    std::size_t first,
+    long expected);
+
   vtkRemeshStatus Execute(vtkRemeshHostLocator& locator,
     const vtkRemeshSizingField& size,
     const std::vector<std::array<vtkIdType, 2>>& front,

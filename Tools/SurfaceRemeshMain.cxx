@@ -582,6 +582,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "ear_clipped", count("FrontEarClipped"));
       report.Set("mesh", "reopened", count("FrontReopened"));
       report.Set("mesh", "patch_retries", count("FrontPatchRetries"));
+      report.Set("mesh", "local_remeshed_patches", count("LocalRemeshedPatches"));
       report.Set("features", "suppressed_ridge_edges", count("SuppressedRidgeEdges"));
       report.Set("features", "pruned_dangling_lines", count("PrunedDanglingLines"));
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));

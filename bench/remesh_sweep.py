@@ -99,7 +99,8 @@ euler       chi of the output equals chi of the prepared input (genus and
             component count kept).
 degenerate  every triangle has area > 1e-12 * h^2.
 intersect   no two triangles intersect (x is 0); n/a when the checker is
-            absent or did not finish.
+            absent or did not finish, or when the prepared input has
+            intersecting pairs itself (column x_in).
 flipped     recovery rows: flips == 0 (n/a without a comparable none run).
 
 If the reference run fails, the checks that compare with it are n/a and
@@ -336,6 +337,7 @@ class Reference:
         if self.info["triangles"] is None:
             raise RuntimeError("prepared input is not a triangle mesh")
         self.locator = locator_of(self.surface)
+        self.intersecting_pairs = None  # of the prepared input itself, when checked
 
     def distances(self, xyz):
         """Distance of every row of xyz to the prepared surface."""
@@ -484,6 +486,10 @@ def validate(output_path, ref, h, checker=None, baseline=None):
         result["intersections"] = found
         if problem:
             result["intersect_problem"] = problem
+        elif ref is not None and ref.intersecting_pairs:
+            # An input that intersects itself cannot give an output that
+            # does not (the remesh stays on it): reported, not judged.
+            result["intersect_problem"] = "input intersects itself (%d pairs)" % ref.intersecting_pairs
         else:
             checks["intersect"] = pairs == 0
     result["normals"] = triangle_normals(surface, triangles)
@@ -541,6 +547,7 @@ COLUMNS = [  # header, width, row -> text
     ("recall", 6, lambda r: fmt(r.get("feature_recall"), "%.3f")),
     ("prec", 6, lambda r: fmt(r.get("feature_precision"), "%.3f")),
     ("x", 6, lambda r: fmt(r.get("intersecting_pairs"), "%d")),
+    ("x_in", 6, lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
     ("rec", 13, lambda r: r.get("recovery", "none")),
     ("flips", 5, lambda r: fmt(r.get("flips"), "%d")),
     ("moved/undone", 13, lambda r: "%s/%s" % (fmt(r.get("moved"), "%d"), fmt(r.get("undone"), "%d"))),
@@ -581,9 +588,14 @@ def prepare_reference(args, relative):
     if status != "ok":
         return None, "%s %s" % (status, message)
     try:
-        return Reference(output), ""
+        ref = Reference(output)
     except Exception as error:  # unreadable or odd reference: compare nothing
         return None, str(error)
+    if args.run_checker:
+        pairs, _, problem = count_intersections(args.run_checker, output, args.timeout, args.env,
+                                                args.threads)
+        ref.intersecting_pairs = None if problem else pairs
+    return ref, ""
 
 
 def remesh(args, relative, relative_length, ref, ref_problem, mode="none", baseline=None):
@@ -603,6 +615,7 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     if ref is not None:
         row["boundary_in"] = ref.info["boundary_edges"]
         row["euler_in"] = ref.info["euler"]
+        row["intersecting_pairs_in"] = ref.intersecting_pairs
     if status != "ok":
         return row
     report = load_json(report_path)

@@ -1,0 +1,735 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshLocalRemesher.h"
+
+#include "vtkRemeshAdvancingFront.h"
+#include "vtkRemeshHostLocator.h"
+#include "vtkRemeshHostSurface.h"
+#include "vtkRemeshSizingField.h"
+#include "vtkRemeshVector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace
+{
+using Vec = vtkRemeshVector;
+
+//------------------------------------------------------------------------------
+std::uint64_t EdgeKey(int a, int b)
+{
+  const auto low = static_cast<std::uint64_t>(std::min(a, b));
+  const auto high = static_cast<std::uint64_t>(std::max(a, b));
+  return (low << 32) | high;
+}
+
+//------------------------------------------------------------------------------
+// Smallest angle (radians) of a triangle.
+double SmallestAngle(const Vec& a, const Vec& b, const Vec& c)
+{
+  const Vec corners[3] = { a, b, c };
+  double smallest = 4.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec u = corners[(k + 1) % 3] - corners[k];
+    const Vec v = corners[(k + 2) % 3] - corners[k];
+    smallest = std::min(smallest, std::atan2(u.Cross(v).Norm(), u.Dot(v)));
+  }
+  return smallest;
+}
+
+struct Vertex
+{
+  Vec X{ 0, 0, 0 };
+  Vec Normal{ 0, 0, 0 }; ///< the patch's smooth normal here
+  vtkIdType Face = -1;
+  double Bary[3] = { 0, 0, 0 };
+  vtkIdType Global = -1; ///< a line point or corner: its point id
+  bool OnLine = false;   ///< on a line of the patch: moves only along it, into a line point
+  bool Alive = true;
+  std::vector<int> Triangles;
+};
+
+//------------------------------------------------------------------------------
+// A triangle mesh of one patch with the local operations of the remesher.
+class LocalMesh
+{
+public:
+  LocalMesh(vtkRemeshHostLocator& locator, double h)
+    : Locator(locator)
+    , Tiny(1e-10 * h * h)
+  {
+  }
+
+  vtkRemeshHostLocator& Locator;
+  const double Tiny; ///< twice the area below which a triangle is degenerate
+  std::vector<Vertex> V;
+  std::vector<std::array<int, 3>> T;
+  std::vector<char> Alive;
+  std::unordered_set<std::uint64_t> Constrained; ///< line segments, undirected
+  std::vector<int> Scratch;
+
+  int AddVertex(const vtkRemeshHostPoint& at)
+  {
+    this->V.emplace_back();
+    this->Place(static_cast<int>(this->V.size()) - 1, at);
+    return static_cast<int>(this->V.size()) - 1;
+  }
+  void Place(int v, const vtkRemeshHostPoint& at)
+  {
+    Vertex& vertex = this->V[v];
+    vertex.X = Vec(at.X);
+    vertex.Face = at.Face;
+    std::copy(at.Bary, at.Bary + 3, vertex.Bary);
+    this->Locator.Normal(at.Face, at.Bary, &vertex.Normal.x);
+  }
+  int AddTriangle(int a, int b, int c)
+  {
+    const int t = static_cast<int>(this->T.size());
+    this->T.push_back({ { a, b, c } });
+    this->Alive.push_back(1);
+    for (int v : { a, b, c })
+    {
+      this->V[v].Triangles.push_back(t);
+    }
+    return t;
+  }
+  void RemoveTriangle(int t)
+  {
+    this->Alive[t] = 0;
+    for (int v : this->T[t])
+    {
+      auto& list = this->V[v].Triangles;
+      list.erase(std::remove(list.begin(), list.end(), t), list.end());
+    }
+  }
+  static bool Has(const std::array<int, 3>& tri, int v)
+  {
+    return tri[0] == v || tri[1] == v || tri[2] == v;
+  }
+  void EdgeTriangles(int a, int b, std::vector<int>& out) const
+  {
+    out.clear();
+    for (int t : this->V[a].Triangles)
+    {
+      if (Has(this->T[t], b))
+      {
+        out.push_back(t);
+      }
+    }
+  }
+  void Neighbours(int v, std::vector<int>& out) const
+  {
+    out.clear();
+    for (int t : this->V[v].Triangles)
+    {
+      for (int u : this->T[t])
+      {
+        if (u != v && std::find(out.begin(), out.end(), u) == out.end())
+        {
+          out.push_back(u);
+        }
+      }
+    }
+  }
+  bool IsConstrained(int a, int b) const { return this->Constrained.count(EdgeKey(a, b)) > 0; }
+
+  /// A triangle at these positions is acceptable: not degenerate, facing
+  /// along the smooth normal of its corners by more than `minimumCosine`,
+  /// and (when `before` is given) turned by less than 90 degrees from it.
+  bool Acceptable(int a, int b, int c, const Vec& xa, const Vec& xb, const Vec& xc,
+    double minimumCosine, const Vec* before = nullptr) const
+  {
+    const Vec n = (xb - xa).Cross(xc - xa);
+    const double twice = n.Norm();
+    if (!(twice > this->Tiny))
+    {
+      return false;
+    }
+    const Vec reference = this->V[a].Normal + this->V[b].Normal + this->V[c].Normal;
+    const double r = reference.Norm();
+    if (!(n.Dot(reference) > minimumCosine * twice * r))
+    {
+      return false;
+    }
+    return !before || n.Dot(*before) > 0.0;
+  }
+  Vec NormalOf(int t) const
+  {
+    const auto& tri = this->T[t];
+    return (this->V[tri[1]].X - this->V[tri[0]].X).Cross(this->V[tri[2]].X - this->V[tri[0]].X);
+  }
+
+  /// Splits edge a-b at `at` (a point of the patch); returns the new vertex,
+  /// or -1 when a triangle of the split would not be acceptable.
+  int Split(int a, int b, const vtkRemeshHostPoint& at, double minimumCosine)
+  {
+    std::vector<int> around;
+    this->EdgeTriangles(a, b, around);
+    if (around.empty())
+    {
+      return -1;
+    }
+    const int p = this->AddVertex(at);
+    for (int t : around)
+    {
+      const auto& tri = this->T[t];
+      int k = 0;
+      while (!((tri[k] == a || tri[k] == b) && (tri[(k + 1) % 3] == a || tri[(k + 1) % 3] == b)))
+      {
+        ++k;
+      }
+      const int s0 = tri[k], s1 = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      const Vec before = this->NormalOf(t);
+      if (!this->Acceptable(s0, p, c, this->V[s0].X, this->V[p].X, this->V[c].X, minimumCosine,
+            &before) ||
+        !this->Acceptable(p, s1, c, this->V[p].X, this->V[s1].X, this->V[c].X, minimumCosine,
+          &before))
+      {
+        this->V.pop_back();
+        return -1;
+      }
+    }
+    for (int t : around)
+    {
+      const auto tri = this->T[t];
+      int k = 0;
+      while (!((tri[k] == a || tri[k] == b) && (tri[(k + 1) % 3] == a || tri[(k + 1) % 3] == b)))
+      {
+        ++k;
+      }
+      this->RemoveTriangle(t);
+      this->AddTriangle(tri[k], p, tri[(k + 2) % 3]);
+      this->AddTriangle(p, tri[(k + 1) % 3], tri[(k + 2) % 3]);
+    }
+    if (this->Constrained.erase(EdgeKey(a, b)))
+    {
+      this->Constrained.insert(EdgeKey(a, p));
+      this->Constrained.insert(EdgeKey(p, b));
+    }
+    return p;
+  }
+
+  /// Vertex v merged into w (which keeps its place): the triangles on edge
+  /// v-w go, the others of v take w. Refused unless the link condition holds
+  /// (the neighbours common to v and w are exactly the far corners of the
+  /// triangles on v-w), no triangle becomes unacceptable, and no new edge is
+  /// longer than `longest`.
+  bool Collapse(int v, int w, double minimumCosine, double longest)
+  {
+    std::vector<int> around, nv, nw;
+    this->EdgeTriangles(v, w, around);
+    if (around.empty())
+    {
+      return false;
+    }
+    this->Neighbours(v, nv);
+    this->Neighbours(w, nw);
+    int common = 0;
+    for (int u : nv)
+    {
+      if (std::find(nw.begin(), nw.end(), u) != nw.end())
+      {
+        ++common;
+        bool opposite = false;
+        for (int t : around)
+        {
+          opposite = opposite || Has(this->T[t], u);
+        }
+        if (!opposite)
+        {
+          return false;
+        }
+      }
+    }
+    if (common != static_cast<int>(around.size()))
+    {
+      return false;
+    }
+    for (int t : this->V[v].Triangles)
+    {
+      const auto& tri = this->T[t];
+      if (Has(tri, w))
+      {
+        continue;
+      }
+      Vec x[3];
+      int ids[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        ids[k] = tri[k] == v ? w : tri[k];
+        x[k] = this->V[ids[k]].X;
+      }
+      const Vec before = this->NormalOf(t);
+      if (!this->Acceptable(ids[0], ids[1], ids[2], x[0], x[1], x[2], minimumCosine, &before))
+      {
+        return false;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (ids[k] != w && (x[k] - this->V[w].X).Norm() > longest)
+        {
+          return false;
+        }
+      }
+    }
+    // Constraints at v move to w.
+    for (int u : nv)
+    {
+      if (u != w && this->IsConstrained(v, u))
+      {
+        this->Constrained.erase(EdgeKey(v, u));
+        this->Constrained.insert(EdgeKey(w, u));
+      }
+    }
+    this->Constrained.erase(EdgeKey(v, w));
+    const std::vector<int> triangles = this->V[v].Triangles;
+    for (int t : triangles)
+    {
+      if (Has(this->T[t], w))
+      {
+        this->RemoveTriangle(t);
+      }
+    }
+    for (int t : this->V[v].Triangles)
+    {
+      for (int& u : this->T[t])
+      {
+        u = u == v ? w : u;
+      }
+      this->V[w].Triangles.push_back(t);
+    }
+    this->V[v].Triangles.clear();
+    this->V[v].Alive = false;
+    return true;
+  }
+
+  /// Swaps edge a-b of triangles (a, b, x) and (b, a, y) for x-y when that
+  /// makes the smallest angle of the pair larger.
+  bool Swap(int a, int b, double minimumCosine)
+  {
+    std::vector<int> around;
+    this->EdgeTriangles(a, b, around);
+    if (around.size() != 2 || this->IsConstrained(a, b))
+    {
+      return false;
+    }
+    int t1 = around[0], t2 = around[1];
+    auto third = [&](int t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (this->T[t][k] == a && this->T[t][(k + 1) % 3] == b)
+        {
+          return this->T[t][(k + 2) % 3];
+        }
+      }
+      return -1;
+    };
+    if (third(t1) < 0)
+    {
+      std::swap(t1, t2);
+    }
+    const int x = third(t1);
+    int y = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (this->T[t2][k] == b && this->T[t2][(k + 1) % 3] == a)
+      {
+        y = this->T[t2][(k + 2) % 3];
+      }
+    }
+    if (x < 0 || y < 0 || x == y)
+    {
+      return false;
+    }
+    this->EdgeTriangles(x, y, this->Scratch);
+    if (!this->Scratch.empty())
+    {
+      return false; // x-y is an edge already
+    }
+    const Vec &xa = this->V[a].X, &xb = this->V[b].X, &xx = this->V[x].X, &xy = this->V[y].X;
+    if (!this->Acceptable(a, y, x, xa, xy, xx, minimumCosine) ||
+      !this->Acceptable(y, b, x, xy, xb, xx, minimumCosine))
+    {
+      return false;
+    }
+    const double before = std::min(SmallestAngle(xa, xb, xx), SmallestAngle(xb, xa, xy));
+    const double after = std::min(SmallestAngle(xa, xy, xx), SmallestAngle(xy, xb, xx));
+    if (!(after > before + 1e-3))
+    {
+      return false;
+    }
+    this->RemoveTriangle(t1);
+    this->RemoveTriangle(t2);
+    this->AddTriangle(a, y, x);
+    this->AddTriangle(y, b, x);
+    return true;
+  }
+
+  /// Moves an inner vertex towards the centre of its neighbours, in its
+  /// tangent plane, then onto the patch.
+  bool Smooth(int v, double minimumCosine)
+  {
+    Vertex& vertex = this->V[v];
+    if (vertex.OnLine || vertex.Triangles.empty())
+    {
+      return false;
+    }
+    this->Neighbours(v, this->Scratch);
+    Vec centre(0, 0, 0);
+    for (int u : this->Scratch)
+    {
+      centre = centre + this->V[u].X;
+    }
+    centre = centre * (1.0 / static_cast<double>(this->Scratch.size()));
+    Vec step = centre - vertex.X;
+    step = step - vertex.Normal * step.Dot(vertex.Normal);
+    const Vec target = vertex.X + step;
+    const vtkRemeshHostPoint at = this->Locator.Project(&target.x, vertex.Face);
+    if (at.Face < 0)
+    {
+      return false;
+    }
+    const Vec x(at.X);
+    for (int t : vertex.Triangles)
+    {
+      const auto& tri = this->T[t];
+      Vec corners[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        corners[k] = tri[k] == v ? x : this->V[tri[k]].X;
+      }
+      const Vec before = this->NormalOf(t);
+      if (!this->Acceptable(
+            tri[0], tri[1], tri[2], corners[0], corners[1], corners[2], minimumCosine, &before))
+      {
+        return false;
+      }
+    }
+    this->Place(v, at);
+    return true;
+  }
+
+  /// Each edge once (alive triangles only).
+  std::vector<std::array<int, 2>> Edges() const
+  {
+    std::unordered_set<std::uint64_t> seen;
+    std::vector<std::array<int, 2>> edges;
+    for (std::size_t t = 0; t < this->T.size(); ++t)
+    {
+      if (!this->Alive[t])
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = this->T[t][k], b = this->T[t][(k + 1) % 3];
+        if (seen.insert(EdgeKey(a, b)).second)
+        {
+          edges.push_back({ { a, b } });
+        }
+      }
+    }
+    return edges;
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  const vtkRemeshLinePoints& linePoints,
+  const vtkRemeshSizingField& size,
+  const std::vector<std::array<vtkIdType, 2>>& front,
+  vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles,
+  Counts& counts) const
+{
+  const double h = size.LargestSize();
+  LocalMesh mesh(locator, h);
+
+  // The host faces of the patch.
+  std::unordered_map<vtkIdType, int> local;
+  const vtkIdType* faces = patches.PatchFaces.GetRow(this->Patch);
+  const vtkIdType numberOfFaces = patches.PatchFaces.GetRowSize(this->Patch);
+  for (vtkIdType i = 0; i < numberOfFaces; ++i)
+  {
+    const vtkIdType face = faces[i];
+    int ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType vertex = host.Triangles[3 * face + k];
+      auto it = local.find(vertex);
+      if (it == local.end())
+      {
+        vtkRemeshHostPoint at;
+        at.Face = face;
+        at.Bary[k] = 1.0;
+        std::copy(host.GetPoint(vertex), host.GetPoint(vertex) + 3, at.X);
+        it = local.emplace(vertex, mesh.AddVertex(at)).first;
+      }
+      ids[k] = it->second;
+    }
+    mesh.AddTriangle(ids[0], ids[1], ids[2]);
+  }
+
+  // 1. The boundary: line points inserted on the host edges of the lines.
+  std::vector<char> done(features.Lines.size(), 0);
+  for (const auto& loop : patches.Loops[this->Patch])
+  {
+    for (const auto& use : loop)
+    {
+      if (done[use.Line])
+      {
+        continue;
+      }
+      done[use.Line] = 1;
+      const auto& line = features.Lines[use.Line];
+      const auto& ids = linePoints.Points[use.Line];
+      const std::size_t n = line.Vertices.size();
+      auto at = [&](std::size_t i) { return local.at(line.Vertices[i]); };
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        mesh.V[at(i)].OnLine = true;
+        if (i + 1 < n)
+        {
+          mesh.Constrained.insert(EdgeKey(at(i), at(i + 1)));
+        }
+      }
+      mesh.V[at(0)].Global = ids.front();
+      mesh.V[at(n - 1)].Global = ids.back();
+      std::size_t segment = 0;
+      int from = at(0);
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+      {
+        const Vec x(points.GetPoint(ids[k]));
+        // The segment of the line that holds the point (points are in order).
+        std::size_t best = segment;
+        double bestDistance = VTK_DOUBLE_MAX;
+        for (std::size_t i = segment; i + 1 < n; ++i)
+        {
+          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
+          const Vec ab = b - a;
+          const double len2 = ab.Dot(ab);
+          const double t = len2 > 0.0 ? std::min(1.0, std::max(0.0, (x - a).Dot(ab) / len2)) : 0.0;
+          const double d = (a + ab * t - x).Norm();
+          if (d < bestDistance)
+          {
+            bestDistance = d;
+            best = i;
+          }
+          if (d < 1e-9 * h)
+          {
+            break;
+          }
+        }
+        if (best != segment)
+        {
+          segment = best;
+          from = at(segment);
+        }
+        const int to = at(segment + 1);
+        int p = -1;
+        if ((x - mesh.V[from].X).Norm() < 1e-9 * h)
+        {
+          p = from;
+        }
+        else if ((x - mesh.V[to].X).Norm() < 1e-9 * h)
+        {
+          p = to;
+          ++segment;
+        }
+        else
+        {
+          const vtkRemeshHostPoint onPatch = locator.Project(&x.x, mesh.V[from].Face);
+          vtkRemeshHostPoint exact = onPatch;
+          std::copy(&x.x, &x.x + 3, exact.X);
+          p = mesh.Split(from, to, exact, -1.0);
+          if (p < 0)
+          {
+            return { false, "a line point could not be inserted into its host edge" };
+          }
+          ++counts.Splits;
+        }
+        if (mesh.V[p].Global >= 0 && mesh.V[p].Global != ids[k])
+        {
+          return { false, "two line points fall on one host vertex" };
+        }
+        mesh.V[p].Global = ids[k];
+        mesh.V[p].OnLine = true;
+        from = p;
+      }
+    }
+  }
+
+  // Host vertices on the lines that are not line points go into a neighbour
+  // along their line; swaps in between free those that a fold blocks.
+  std::vector<int> neighbours;
+  auto swapRound = [&](double minimumCosine)
+  {
+    for (const auto& edge : mesh.Edges())
+    {
+      if (mesh.V[edge[0]].Alive && mesh.V[edge[1]].Alive && mesh.Swap(edge[0], edge[1], minimumCosine))
+      {
+        ++counts.Swaps;
+      }
+    }
+  };
+  for (int pass = 0; pass < 8; ++pass)
+  {
+    int left = 0;
+    for (std::size_t v = 0; v < mesh.V.size(); ++v)
+    {
+      const Vertex& vertex = mesh.V[v];
+      if (!vertex.Alive || !vertex.OnLine || vertex.Global >= 0)
+      {
+        continue;
+      }
+      mesh.Neighbours(static_cast<int>(v), neighbours);
+      std::vector<std::pair<double, int>> along;
+      for (int u : neighbours)
+      {
+        if (mesh.IsConstrained(static_cast<int>(v), u))
+        {
+          along.emplace_back((mesh.V[u].X - vertex.X).Norm(), u);
+        }
+      }
+      std::sort(along.begin(), along.end());
+      // Only folds count here: the boundary must conform whatever the shape.
+      auto into = [&]()
+      {
+        for (const auto& candidate : along)
+        {
+          if (mesh.Collapse(static_cast<int>(v), candidate.second, -1.0, VTK_DOUBLE_MAX))
+          {
+            ++counts.Collapses;
+            return true;
+          }
+        }
+        return false;
+      };
+      bool collapsed = into();
+      if (!collapsed)
+      {
+        // Inner neighbours that crowd it go first (into it), then it goes.
+        for (int u : neighbours)
+        {
+          if (mesh.V[u].Alive && !mesh.V[u].OnLine &&
+            mesh.Collapse(u, static_cast<int>(v), -1.0, VTK_DOUBLE_MAX))
+          {
+            ++counts.Collapses;
+          }
+        }
+        collapsed = into();
+      }
+      left += collapsed ? 0 : 1;
+    }
+    if (left == 0)
+    {
+      break;
+    }
+    swapRound(-1.0);
+    for (std::size_t v = 0; v < mesh.V.size(); ++v)
+    {
+      if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), -1.0))
+      {
+        ++counts.Moves;
+      }
+    }
+  }
+  for (const Vertex& vertex : mesh.V)
+  {
+    if (vertex.Alive && vertex.OnLine && vertex.Global < 0)
+    {
+      return { false, "a host vertex on one of its lines could not be merged into a line point" };
+    }
+  }
+
+  // 2. Isotropic remeshing of the inside.
+  const double quality = 0.3; // smallest cosine to the smooth normal for a new triangle
+  for (int round = 0; round < this->Rounds; ++round)
+  {
+    for (const auto& edge : mesh.Edges())
+    {
+      const int a = edge[0], b = edge[1];
+      if (!mesh.V[a].Alive || !mesh.V[b].Alive || mesh.IsConstrained(a, b))
+      {
+        continue;
+      }
+      const Vec mid = (mesh.V[a].X + mesh.V[b].X) * 0.5;
+      if ((mesh.V[a].X - mesh.V[b].X).Norm() > (4.0 / 3.0) * size.Size(&mid.x))
+      {
+        const vtkRemeshHostPoint at = locator.Project(&mid.x, mesh.V[a].Face);
+        if (at.Face >= 0 && mesh.Split(a, b, at, quality) >= 0)
+        {
+          ++counts.Splits;
+        }
+      }
+    }
+    for (const auto& edge : mesh.Edges())
+    {
+      int a = edge[0], b = edge[1];
+      if (!mesh.V[a].Alive || !mesh.V[b].Alive || mesh.IsConstrained(a, b))
+      {
+        continue;
+      }
+      const Vec mid = (mesh.V[a].X + mesh.V[b].X) * 0.5;
+      const double desired = size.Size(&mid.x);
+      if (!((mesh.V[a].X - mesh.V[b].X).Norm() < 0.8 * desired))
+      {
+        continue;
+      }
+      if (mesh.V[a].OnLine)
+      {
+        std::swap(a, b);
+      }
+      if (!mesh.V[a].OnLine && mesh.Collapse(a, b, quality, (4.0 / 3.0) * desired))
+      {
+        ++counts.Collapses;
+      }
+    }
+    swapRound(quality);
+    for (int sweep = 0; sweep < 2; ++sweep)
+    {
+      for (std::size_t v = 0; v < mesh.V.size(); ++v)
+      {
+        if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), quality))
+        {
+          ++counts.Moves;
+        }
+      }
+    }
+  }
+  swapRound(quality);
+
+  // Output: new points for the inner vertices, triangles in global ids.
+  const std::size_t first = triangles.size() / 3;
+  for (Vertex& vertex : mesh.V)
+  {
+    if (vertex.Alive && !vertex.Triangles.empty() && vertex.Global < 0)
+    {
+      vertex.Global =
+        points.Add(&vertex.X.x, vertex.Face, vertex.Bary, vtkRemeshPointKind::Interior, this->Patch);
+    }
+  }
+  for (std::size_t t = 0; t < mesh.T.size(); ++t)
+  {
+    if (mesh.Alive[t])
+    {
+      for (int v : mesh.T[t])
+      {
+        triangles.push_back(mesh.V[v].Global);
+      }
+    }
+  }
+  ++counts.Patches;
+  return vtkRemeshAdvancingFront::CheckPatchMesh(
+    front, {}, triangles, first, this->ExpectedEulerCharacteristic);
+}
