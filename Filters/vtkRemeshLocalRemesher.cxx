@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRemeshLocalRemesher.h"
 
+#include "vtkMath.h"
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshHostSurface.h"
@@ -138,25 +139,45 @@ public:
   }
   bool IsConstrained(int a, int b) const { return this->Constrained.count(EdgeKey(a, b)) > 0; }
 
-  /// A triangle at these positions is acceptable: not degenerate, facing
-  /// along the smooth normal of its corners by more than `minimumCosine`,
-  /// and (when `before` is given) turned by less than 90 degrees from it.
-  bool Acceptable(int a, int b, int c, const Vec& xa, const Vec& xb, const Vec& xc,
-    double minimumCosine, const Vec* before = nullptr) const
+  /// Cosine between the normal of a triangle at these positions and the
+  /// smooth normal of the patch at its corners.
+  double FacingAt(const int corners[3], const Vec& xa, const Vec& xb, const Vec& xc) const
   {
     const Vec n = (xb - xa).Cross(xc - xa);
-    const double twice = n.Norm();
-    if (!(twice > this->Tiny))
+    const Vec r =
+      this->V[corners[0]].Normal + this->V[corners[1]].Normal + this->V[corners[2]].Normal;
+    const double norms = n.Norm() * r.Norm();
+    return norms > 0.0 ? n.Dot(r) / norms : -1.0;
+  }
+  double Facing(int t)
+  {
+    const auto& tri = this->T[t];
+    return this->FacingAt(tri.data(), this->V[tri[0]].X, this->V[tri[1]].X, this->V[tri[2]].X);
+  }
+  /// A triangle at these positions is acceptable: not degenerate, facing
+  /// the host by more than `minimumCosine`, and (when `before` is given)
+  /// turned by less than 90 degrees from it.
+  bool Acceptable(int a, int b, int c, const Vec& xa, const Vec& xb, const Vec& xc,
+    double minimumCosine, const Vec* before = nullptr)
+  {
+    const int corners[3] = { a, b, c };
+    const Vec n = (xb - xa).Cross(xc - xa);
+    if (!(n.Norm() > this->Tiny) || (before && !(n.Dot(*before) > 0.0)))
     {
       return false;
     }
-    const Vec reference = this->V[a].Normal + this->V[b].Normal + this->V[c].Normal;
-    const double r = reference.Norm();
-    if (!(n.Dot(reference) > minimumCosine * twice * r))
+    return this->FacingAt(corners, xa, xb, xc) > minimumCosine;
+  }
+  /// The facing a change must keep: `wanted`, or the worst of the triangles
+  /// it replaces when that is lower already (a change may not make it worse).
+  double Floor(const std::vector<int>& replaced, double wanted)
+  {
+    double floor = wanted;
+    for (int t : replaced)
     {
-      return false;
+      floor = std::min(floor, this->Facing(t) - 1e-9);
     }
-    return !before || n.Dot(*before) > 0.0;
+    return floor;
   }
   Vec NormalOf(int t) const
   {
@@ -174,6 +195,7 @@ public:
     {
       return -1;
     }
+    minimumCosine = this->Floor(around, minimumCosine);
     const int p = this->AddVertex(at);
     for (int t : around)
     {
@@ -250,6 +272,7 @@ public:
     {
       return false;
     }
+    minimumCosine = this->Floor(this->V[v].Triangles, minimumCosine);
     for (int t : this->V[v].Triangles)
     {
       const auto& tri = this->T[t];
@@ -352,6 +375,7 @@ public:
     {
       return false; // x-y is an edge already
     }
+    minimumCosine = this->Floor(around, minimumCosine);
     const Vec &xa = this->V[a].X, &xb = this->V[b].X, &xx = this->V[x].X, &xy = this->V[y].X;
     if (!this->Acceptable(a, y, x, xa, xy, xx, minimumCosine) ||
       !this->Acceptable(y, b, x, xy, xb, xx, minimumCosine))
@@ -396,6 +420,7 @@ public:
       return false;
     }
     const Vec x(at.X);
+    minimumCosine = this->Floor(vertex.Triangles, minimumCosine);
     for (int t : vertex.Triangles)
     {
       const auto& tri = this->T[t];
@@ -654,7 +679,7 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
 
   // 2. Isotropic remeshing of the inside.
   const double quality = 0.3; // smallest cosine to the smooth normal for a new triangle
-  for (int round = 0; round < this->Rounds; ++round)
+  auto splitLong = [&]()
   {
     for (const auto& edge : mesh.Edges())
     {
@@ -666,13 +691,19 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       const Vec mid = (mesh.V[a].X + mesh.V[b].X) * 0.5;
       if ((mesh.V[a].X - mesh.V[b].X).Norm() > (4.0 / 3.0) * size.Size(&mid.x))
       {
+        // A split point near the chord leaves the surface as it is: only
+        // folds are checked then (a sliver's halves may face no better).
         const vtkRemeshHostPoint at = locator.Project(&mid.x, mesh.V[a].Face);
-        if (at.Face >= 0 && mesh.Split(a, b, at, quality) >= 0)
+        const bool onChord = at.Distance < 0.02 * (mesh.V[a].X - mesh.V[b].X).Norm();
+        if (at.Face >= 0 && mesh.Split(a, b, at, onChord ? -2.0 : quality) >= 0)
         {
           ++counts.Splits;
         }
       }
     }
+  };
+  auto collapseShort = [&]()
+  {
     for (const auto& edge : mesh.Edges())
     {
       int a = edge[0], b = edge[1];
@@ -682,32 +713,84 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       }
       const Vec mid = (mesh.V[a].X + mesh.V[b].X) * 0.5;
       const double desired = size.Size(&mid.x);
-      if (!((mesh.V[a].X - mesh.V[b].X).Norm() < 0.8 * desired))
+      const double length = (mesh.V[a].X - mesh.V[b].X).Norm();
+      if (!(length < 0.8 * desired))
       {
         continue;
       }
+      // A very short edge (a needle's) goes at almost any price; a short
+      // one only if the triangles stay good.
+      const bool needle = length < 0.3 * desired;
+      const double longest = (needle ? 2.5 : 4.0 / 3.0) * desired;
       if (mesh.V[a].OnLine)
       {
         std::swap(a, b);
       }
-      if (!mesh.V[a].OnLine && mesh.Collapse(a, b, quality, (4.0 / 3.0) * desired))
+      if (!mesh.V[a].OnLine &&
+        (mesh.Collapse(a, b, quality, longest) ||
+          (!mesh.V[b].OnLine && mesh.Collapse(b, a, quality, longest))))
       {
         ++counts.Collapses;
       }
     }
-    swapRound(quality);
-    for (int sweep = 0; sweep < 2; ++sweep)
+  };
+  // A cap (an angle near 180 degrees) whose long side a swap cannot change,
+  // as a line segment: its apex goes into the nearer end of that side.
+  auto removeCaps = [&]()
+  {
+    const double cosCap = std::cos(150.0 * vtkMath::Pi() / 180.0);
+    for (std::size_t t = 0; t < mesh.T.size(); ++t)
     {
-      for (std::size_t v = 0; v < mesh.V.size(); ++v)
+      if (!mesh.Alive[t])
       {
-        if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), quality))
+        continue;
+      }
+      const auto tri = mesh.T[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int apex = tri[k], p = tri[(k + 1) % 3], q = tri[(k + 2) % 3];
+        const Vec u = mesh.V[p].X - mesh.V[apex].X, w = mesh.V[q].X - mesh.V[apex].X;
+        if (mesh.V[apex].OnLine || !(u.Dot(w) < cosCap * u.Norm() * w.Norm()))
         {
-          ++counts.Moves;
+          continue;
         }
+        const Vec mid = (mesh.V[p].X + mesh.V[q].X) * 0.5;
+        const double longest = 2.5 * size.Size(&mid.x);
+        const int nearer = u.Norm() < w.Norm() ? p : q;
+        if (mesh.Collapse(apex, nearer, quality, longest) ||
+          mesh.Collapse(apex, nearer == p ? q : p, quality, longest))
+        {
+          ++counts.Collapses;
+        }
+        break;
       }
     }
-  }
+  };
+  auto smoothAll = [&]()
+  {
+    for (std::size_t v = 0; v < mesh.V.size(); ++v)
+    {
+      if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), quality))
+      {
+        ++counts.Moves;
+      }
+    }
+  };
+  // Host slivers first swap into fatter triangles: a long edge across
+  // slivers often has no acceptable split point on the host.
   swapRound(quality);
+  for (int round = 0; round < this->Rounds; ++round)
+  {
+    splitLong();
+    collapseShort();
+    removeCaps();
+    swapRound(quality);
+    smoothAll();
+    smoothAll();
+  }
+  splitLong();
+  swapRound(quality);
+  smoothAll();
 
   // Output: new points for the inner vertices, triangles in global ids.
   const std::size_t first = triangles.size() / 3;
