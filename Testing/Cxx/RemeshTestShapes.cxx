@@ -117,6 +117,25 @@ vtkSmartPointer<vtkPolyData> ThreeFacesOnOneEdge()
     { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 } });
 }
 
+vtkSmartPointer<vtkPolyData> SliverTube(int n, double length)
+{
+  std::vector<double> coordinates;
+  std::vector<std::vector<vtkIdType>> faces;
+  for (int k = 0; k < n; ++k)
+  {
+    const double phi = 2.0 * M_PI * k / n;
+    coordinates.insert(
+      coordinates.end(), { std::cos(phi), std::sin(phi), 0.0, std::cos(phi), std::sin(phi), length });
+  }
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const vtkIdType next = (k + 1) % n;
+    faces.push_back({ 2 * k, 2 * next, 2 * k + 1 });
+    faces.push_back({ 2 * next, 2 * next + 1, 2 * k + 1 });
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> StripWithFillet()
 {
   std::vector<double> coordinates;

@@ -35,6 +35,10 @@ vtkSmartPointer<vtkPolyData> Fold(double angle);
 /// quarter-circle fillet of radius 1 about the line x = 10, z = 1 in 8 facets
 /// that meet at 11.25 degrees (one patch at the default feature angle).
 vtkSmartPointer<vtkPolyData> StripWithFillet();
+/// Open tube of radius 1 and the given length along z, one strip of
+/// triangles from end to end (every face a sliver when length >> 2 pi / n),
+/// as in some exported wing and duct surfaces.
+vtkSmartPointer<vtkPolyData> SliverTube(int n = 24, double length = 8.0);
 /// L-shaped prism (closed, 8 side faces + 2 caps, triangulated as fans).
 vtkSmartPointer<vtkPolyData> LShape();
 /// Two tetrahedra that touch at one vertex only.
