@@ -235,8 +235,32 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     const long euler = PatchEulerCharacteristic(host, patches, patch);
     const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
-    vtkRemeshStatus result;
-    for (int attempt = 0; attempt < 4; ++attempt)
+    // A pinch corner inside the patch (parts touching at a point, on none of
+    // the patch's lines) is a point the front cannot take: such a patch is
+    // meshed from its host faces.
+    vtkRemeshStatus result{ false, "it holds a corner on none of its lines" };
+    bool isolatedCorner = false;
+    for (const vtkIdType vertex : linePoints.PinchCorners)
+    {
+      const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
+      const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
+      if (std::none_of(faces, faces + count,
+            [&](vtkIdType face) { return patches.FacePatch[face] == patch; }))
+      {
+        continue;
+      }
+      bool onLoop = false;
+      for (const auto& loop : patches.Loops[patch])
+      {
+        for (const auto& use : loop)
+        {
+          const auto& line = stages.Features.Lines[use.Line];
+          onLoop = onLoop || line.Vertices.front() == vertex || line.Vertices.back() == vertex;
+        }
+      }
+      isolatedCorner = isolatedCorner || !onLoop;
+    }
+    for (int attempt = 0; attempt < 4 && !isolatedCorner; ++attempt)
     {
       if (attempt > 0)
       {
@@ -267,12 +291,15 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       remesher.ExpectedEulerCharacteristic = euler;
       const vtkRemeshStatus local = remesher.Execute(locator, host, stages.Features, patches,
         linePoints, size, front, points, triangles, localCounts);
-      if (local.Ok)
+      if (local.Ok && !isolatedCorner)
       {
         vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
                                  << " host faces): the advancing front could not close ("
                                  << result.Message
                                  << "); it was meshed from its host faces instead.");
+      }
+      if (local.Ok)
+      {
         result = local;
       }
       else

@@ -13,7 +13,8 @@
  *   2. points: corners once, then the inner points of every line at equal
  *      steps of the integral of 1/h, each on a host edge with its parameter;
  *      a line split only to open its loop takes its one inner point at its
- *      host vertex farthest from the chord.
+ *      host vertex farthest from the chord;
+ *   3. a point at every non-manifold vertex, also on no line (pinch corners).
  */
 #include "vtkRemeshLineDiscretization.h"
 
@@ -234,6 +235,17 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       ids.push_back(points.Add(x, face, bary, vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
     }
     ids.push_back(cornerPoint(line.Vertices.back()));
+  }
+  // 3. Non-manifold vertices (where parts of the surface touch): a point
+  // even when on no line, which every patch around must keep.
+  for (vtkIdType v = 0; v < host.GetNumberOfPoints(); ++v)
+  {
+    if ((features.CornerReasons[v] & vtkRemeshCornerNonManifold) &&
+      host.VertexFaces.GetRowSize(v) > 0)
+    {
+      result.PinchCorners.push_back(v);
+      cornerPoint(v);
+    }
   }
   return result;
 }

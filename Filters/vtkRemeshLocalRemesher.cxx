@@ -499,6 +499,12 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
         at.Bary[k] = 1.0;
         std::copy(host.GetPoint(vertex), host.GetPoint(vertex) + 3, at.X);
         it = local.emplace(vertex, mesh.AddVertex(at)).first;
+        if (linePoints.CornerPoint[vertex] >= 0)
+        {
+          // A corner (also one on no line of this patch) stays where it is.
+          mesh.V[it->second].Global = linePoints.CornerPoint[vertex];
+          mesh.V[it->second].OnLine = true;
+        }
       }
       ids[k] = it->second;
     }

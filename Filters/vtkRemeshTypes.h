@@ -217,6 +217,9 @@ struct vtkRemeshLinePoints
 {
   std::vector<std::vector<vtkIdType>> Points; ///< per line
   std::vector<vtkIdType> CornerPoint;         ///< per host vertex: its point, or -1
+  /// Non-manifold host vertices (parts touching at a point): each has a
+  /// CornerPoint that every patch around must keep, on its lines or not.
+  std::vector<vtkIdType> PinchCorners;
 };
 
 #endif
