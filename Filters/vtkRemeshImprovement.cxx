@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -221,10 +222,197 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkRemeshImprovement::CollapseNeedles(
+  const std::vector<vtkRemeshHostLocator*>& locators,
+  std::vector<vtkIdType>& trianglePatch,
+  const vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles,
+  double angle) const
+{
+  const vtkIdType n = points.GetNumberOfPoints();
+  const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
+  std::vector<std::vector<vtkIdType>> around(static_cast<std::size_t>(n));
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      around[triangles[3 * t + k]].push_back(t);
+    }
+  }
+  std::vector<char> dead(static_cast<std::size_t>(count), 0);
+  const double sineLimit = std::sin(vtkMath::RadiansFromDegrees(angle));
+  auto sine = [&](vtkIdType t)
+  {
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    return SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+  };
+  auto has = [&](vtkIdType t, vtkIdType v)
+  { return triangles[3 * t] == v || triangles[3 * t + 1] == v || triangles[3 * t + 2] == v; };
+  std::vector<vtkIdType> shared, neighboursV, neighboursW;
+  auto neighbours = [&](vtkIdType v, std::vector<vtkIdType>& out)
+  {
+    out.clear();
+    for (vtkIdType t : around[v])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (triangles[3 * t + k] != v)
+        {
+          out.push_back(triangles[3 * t + k]);
+        }
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  };
+  // Point v into w, if that is allowed and improves the angles around v.
+  auto collapse = [&](vtkIdType v, vtkIdType w)
+  {
+    shared.clear();
+    double worstBefore = 1.0, longestBefore = 0.0;
+    for (vtkIdType t : around[v])
+    {
+      if (has(t, w))
+      {
+        shared.push_back(t);
+      }
+      worstBefore = std::min(worstBefore, sine(t));
+      for (int k = 0; k < 3; ++k)
+      {
+        longestBefore = std::max(longestBefore,
+          std::sqrt(vtkMath::Distance2BetweenPoints(
+            points.GetPoint(triangles[3 * t + k]), points.GetPoint(triangles[3 * t + (k + 1) % 3]))));
+      }
+    }
+    if (shared.size() != 2)
+    {
+      return false; // a boundary or a junction edge
+    }
+    // Link condition: the common neighbours are the two far corners only.
+    neighbours(v, neighboursV);
+    neighbours(w, neighboursW);
+    std::vector<vtkIdType> common;
+    std::set_intersection(neighboursV.begin(), neighboursV.end(), neighboursW.begin(),
+      neighboursW.end(), std::back_inserter(common));
+    if (common.size() != 2)
+    {
+      return false;
+    }
+    double up[3];
+    locators[points.Owner[v]]->Normal(points.HostFace[v], points.Bary.data() + 3 * v, up);
+    const double* xw = points.GetPoint(w);
+    double worstAfter = 1.0;
+    for (vtkIdType t : around[v])
+    {
+      if (has(t, w))
+      {
+        continue;
+      }
+      const double* x[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType id = triangles[3 * t + k];
+        x[k] = id == v ? xw : points.GetPoint(id);
+        if (id != v && id != w &&
+          std::sqrt(vtkMath::Distance2BetweenPoints(points.GetPoint(id), xw)) > longestBefore)
+        {
+          return false;
+        }
+      }
+      double normal[3];
+      Normal(x[0], x[1], x[2], normal);
+      if (vtkMath::Dot(normal, up) < 0.5)
+      {
+        return false;
+      }
+      worstAfter = std::min(worstAfter, SmallestSine(x[0], x[1], x[2]));
+    }
+    if (!(worstAfter > worstBefore + 1e-3))
+    {
+      return false;
+    }
+    for (vtkIdType t : shared)
+    {
+      dead[t] = 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        auto& list = around[triangles[3 * t + k]];
+        list.erase(std::remove(list.begin(), list.end(), t), list.end());
+      }
+    }
+    for (vtkIdType t : around[v])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        triangles[3 * t + k] = triangles[3 * t + k] == v ? w : triangles[3 * t + k];
+      }
+      around[w].push_back(t);
+    }
+    around[v].clear();
+    return true;
+  };
+  vtkIdType collapses = 0;
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    if (dead[t] || points.Kind[ids[0]] == vtkRemeshPointKind::Corner ||
+      points.Kind[ids[1]] == vtkRemeshPointKind::Corner ||
+      points.Kind[ids[2]] == vtkRemeshPointKind::Corner || !(sine(t) < sineLimit))
+    {
+      continue;
+    }
+    // Its edges, shortest first; an inner end goes into the other end.
+    std::array<std::pair<double, int>, 3> edges;
+    for (int k = 0; k < 3; ++k)
+    {
+      edges[k] = { vtkMath::Distance2BetweenPoints(
+                     points.GetPoint(ids[k]), points.GetPoint(ids[(k + 1) % 3])),
+        k };
+    }
+    std::sort(edges.begin(), edges.end());
+    bool done = false;
+    for (const auto& edge : edges)
+    {
+      const vtkIdType a = ids[edge.second], b = ids[(edge.second + 1) % 3];
+      for (const auto& ends : { std::make_pair(a, b), std::make_pair(b, a) })
+      {
+        if (!done && points.Kind[ends.first] == vtkRemeshPointKind::Interior &&
+          collapse(ends.first, ends.second))
+        {
+          done = true;
+          ++collapses;
+        }
+      }
+      if (done)
+      {
+        break;
+      }
+    }
+  }
+  if (collapses > 0)
+  {
+    std::size_t kept = 0;
+    for (vtkIdType t = 0; t < count; ++t)
+    {
+      if (!dead[t])
+      {
+        std::copy(triangles.begin() + 3 * t, triangles.begin() + 3 * t + 3,
+          triangles.begin() + 3 * kept);
+        trianglePatch[kept] = trianglePatch[t];
+        ++kept;
+      }
+    }
+    triangles.resize(3 * kept);
+    trianglePatch.resize(kept);
+  }
+  return collapses;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   const std::vector<vtkRemeshHostLocator*>& locators,
   const vtkRemeshLinePoints& lines,
-  const std::vector<vtkIdType>& trianglePatch,
+  std::vector<vtkIdType>& trianglePatch,
   vtkRemeshMeshPoints& points,
   std::vector<vtkIdType>& triangles) const
 {
@@ -232,11 +420,11 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   Adjacency adjacency = BuildAdjacency(lines, triangles);
   counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
   const vtkIdType n = points.GetNumberOfPoints();
-  const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
   std::vector<vtkIdType> offsets, incident;
   std::vector<vtkIdType> ring;
-  for (int iteration = 0; iteration < this->Iterations; ++iteration)
+  auto smoothAndSwap = [&]()
   {
+    const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
     // Triangles of each point (rebuilt: swaps change them).
     offsets.assign(static_cast<std::size_t>(n + 1), 0);
     for (vtkIdType id : triangles)
@@ -368,6 +556,22 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
       }
     }
     counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+  };
+  for (int iteration = 0; iteration < this->Iterations; ++iteration)
+  {
+    smoothAndSwap();
+  }
+  // Needles that swaps and moves could not open: one short edge collapsed
+  // each, then the neighbourhood swapped and smoothed once more.
+  counts.Collapses = this->CollapseNeedles(locators, trianglePatch, points, triangles);
+  if (counts.Collapses > 0)
+  {
+    adjacency = BuildAdjacency(lines, triangles);
+    counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+    if (this->Iterations > 0)
+    {
+      smoothAndSwap();
+    }
   }
   return counts;
 }

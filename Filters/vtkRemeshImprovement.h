@@ -39,6 +39,7 @@ public:
     vtkIdType Swaps = 0;         ///< edges swapped
     vtkIdType Moves = 0;         ///< point moves kept (summed over iterations)
     vtkIdType RejectedMoves = 0; ///< point moves undone
+    vtkIdType Collapses = 0;     ///< needles removed by an edge collapse
   };
 
   /// Rounds of smoothing, each followed by swaps (0: swaps only).
@@ -47,11 +48,12 @@ public:
   double MaximumDihedral = 20.0;
 
   /// `locators[p]` projects onto patch p; `trianglePatch` has one patch per
-  /// triangle (unchanged: swaps stay inside a patch). Moves points and swaps
-  /// triangles in place.
+  /// triangle (swaps stay inside a patch). Moves points, swaps triangles in
+  /// place and removes those of collapsed needles (with their patch entry;
+  /// the collapsed points stay, unused).
   Counts Execute(const std::vector<vtkRemeshHostLocator*>& locators,
     const vtkRemeshLinePoints& lines,
-    const std::vector<vtkIdType>& trianglePatch,
+    std::vector<vtkIdType>& trianglePatch,
     vtkRemeshMeshPoints& points,
     std::vector<vtkIdType>& triangles) const;
 
@@ -65,6 +67,17 @@ public:
   };
   static Adjacency BuildAdjacency(const vtkRemeshLinePoints& lines,
     const std::vector<vtkIdType>& triangles);
+
+  /// Removes triangles with an angle below `angle` degrees and no corner
+  /// point by collapsing one of their edges (an inner point into its other
+  /// end) where the link condition holds, no triangle turns from the host,
+  /// no edge gets longer than the longest around, and the smallest angle
+  /// around gets larger; returns the count.
+  vtkIdType CollapseNeedles(const std::vector<vtkRemeshHostLocator*>& locators,
+    std::vector<vtkIdType>& trianglePatch,
+    const vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    double angle = 25.0) const;
 
   /// Swaps edges until none improves (at most `passes` sweeps); returns the count.
   vtkIdType Swap(Adjacency& adjacency,

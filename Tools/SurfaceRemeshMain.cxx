@@ -588,6 +588,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "improvement_swaps", count("ImprovementSwaps"));
       report.Set("mesh", "improvement_moves", count("ImprovementMoves"));
+      report.Set("mesh", "improvement_collapses", count("ImprovementCollapses"));
       report.Set("mesh", "locator_walks", count("LocatorWalks"));
       report.Set("mesh", "locator_octree", count("LocatorOctree"));
       report.Set("mesh", "locator_brute_force", count("LocatorBruteForce"));
