@@ -14,6 +14,7 @@ set(private_classes
   vtkRemeshImprovement
   vtkRemeshLineDiscretization
   vtkRemeshLinePruning
+  vtkRemeshLineSmoothing
   vtkRemeshLocalRemesher
   vtkRemeshPatchRecovery
   vtkRemeshSurfaceOutput

@@ -19,6 +19,7 @@
 #include "vtkRemeshImprovement.h"
 #include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshLinePruning.h"
+#include "vtkRemeshLineSmoothing.h"
 #include "vtkRemeshLocalRemesher.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshSurfaceOutput.h"
@@ -326,8 +327,23 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StartTimer();
   vtkRemeshImprovement improvement;
   improvement.Iterations = this->SmoothingIterations;
-  const vtkRemeshImprovement::Counts improved =
+  vtkRemeshImprovement::Counts improved =
     improvement.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
+  // Line points slide along their lines where needles sit between two lines,
+  // then the inside follows once more.
+  const vtkIdType lineMoves = this->SmoothingIterations > 0
+    ? vtkRemeshLineSmoothing().Execute(host, stages.Features, linePoints, triangles, points)
+    : 0;
+  if (lineMoves > 0)
+  {
+    vtkRemeshImprovement again;
+    again.Iterations = 1;
+    const vtkRemeshImprovement::Counts more =
+      again.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
+    improved.Swaps += more.Swaps;
+    improved.Moves += more.Moves;
+    improved.Collapses += more.Collapses;
+  }
   // The host face under each triangle (for its cell data).
   for (std::size_t t = 0; t < triangles.size() / 3; ++t)
   {
@@ -433,6 +449,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "ImprovementSwaps", static_cast<double>(improved.Swaps) },
     { "ImprovementMoves", static_cast<double>(improved.Moves) },
     { "ImprovementCollapses", static_cast<double>(improved.Collapses) },
+    { "ImprovementLineMoves", static_cast<double>(lineMoves) },
     { "LocatorWalks", static_cast<double>(locatorCounts.Walks) },
     { "LocatorOctree", static_cast<double>(locatorCounts.Octree) },
     { "LocatorBruteForce", static_cast<double>(locatorCounts.BruteForce) },

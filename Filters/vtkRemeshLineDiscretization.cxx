@@ -34,32 +34,6 @@ double Distance(const double* a, const double* b)
 }
 
 //------------------------------------------------------------------------------
-// Host face and barycentric coordinates of the point at parameter t along the
-// host edge from vertex `from` to vertex `to`.
-void LocateOnEdge(const vtkRemeshHostSurface& host,
-  vtkIdType edge,
-  vtkIdType from,
-  double t,
-  vtkIdType& face,
-  double bary[3])
-{
-  face = host.EdgeFaces.GetRow(edge)[0];
-  const vtkIdType* corners = host.Triangles.data() + 3 * face;
-  bary[0] = bary[1] = bary[2] = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    if (corners[k] == from)
-    {
-      bary[k] += 1.0 - t;
-    }
-    else if (corners[k] == host.Edges[edge][0] || corners[k] == host.Edges[edge][1])
-    {
-      bary[k] += t;
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
 void LocateAtVertex(const vtkRemeshHostSurface& host,
   vtkIdType vertex,
   vtkIdType& face,
@@ -103,6 +77,30 @@ std::size_t FarthestFromChord(
   return farthest;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+void vtkRemeshLineDiscretization::LocateOnEdge(const vtkRemeshHostSurface& host,
+  vtkIdType edge,
+  vtkIdType from,
+  double t,
+  vtkIdType& face,
+  double bary[3])
+{
+  face = host.EdgeFaces.GetRow(edge)[0];
+  const vtkIdType* corners = host.Triangles.data() + 3 * face;
+  bary[0] = bary[1] = bary[2] = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (corners[k] == from)
+    {
+      bary[k] += 1.0 - t;
+    }
+    else if (corners[k] == host.Edges[edge][0] || corners[k] == host.Edges[edge][1])
+    {
+      bary[k] += t;
+    }
+  }
+}
 
 //------------------------------------------------------------------------------
 vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurface& host,

@@ -33,6 +33,15 @@ public:
     const vtkRemeshPatches& patches,
     const vtkRemeshSizingField& size,
     vtkRemeshMeshPoints& points) const;
+
+  /// Host face and barycentric coordinates of the point at parameter t along
+  /// the host edge `edge`, from its vertex `from` to the other.
+  static void LocateOnEdge(const vtkRemeshHostSurface& host,
+    vtkIdType edge,
+    vtkIdType from,
+    double t,
+    vtkIdType& face,
+    double bary[3]);
 };
 
 #endif

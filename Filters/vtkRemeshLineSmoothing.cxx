@@ -1,0 +1,179 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshLineSmoothing.h"
+
+#include "vtkMath.h"
+#include "vtkRemeshHostSurface.h"
+#include "vtkRemeshLineDiscretization.h"
+#include "vtkRemeshVector.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+using Vec = vtkRemeshVector;
+
+//------------------------------------------------------------------------------
+// Sine of the smallest angle of a triangle (at most 60 degrees: monotone).
+double SmallestSine(const Vec& a, const Vec& b, const Vec& c)
+{
+  double l[3] = { (b - a).Dot(b - a), (c - a).Dot(c - a), (c - b).Dot(c - b) };
+  std::sort(l, l + 3);
+  const double product = std::sqrt(l[1] * l[2]);
+  return product > 0.0 ? (b - a).Cross(c - a).Norm() / product : 0.0;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshLinePoints& lines,
+  const std::vector<vtkIdType>& triangles,
+  vtkRemeshMeshPoints& points) const
+{
+  // Triangles of each point.
+  const vtkIdType n = points.GetNumberOfPoints();
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(n + 1), 0), incident(triangles.size());
+  for (vtkIdType id : triangles)
+  {
+    ++offsets[id + 1];
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets[i + 1] += offsets[i];
+  }
+  {
+    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < triangles.size() / 3; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        incident[fill[triangles[3 * t + k]]++] = static_cast<vtkIdType>(t);
+      }
+    }
+  }
+  const double sineLimit = std::sin(vtkMath::RadiansFromDegrees(this->Angle));
+  auto corner = [&](vtkIdType t, int k, vtkIdType moving, const Vec& x)
+  {
+    const vtkIdType id = triangles[3 * t + k];
+    return id == moving ? x : Vec(points.GetPoint(id));
+  };
+  // The worst sine around `p` with p at x, or -1 if a triangle turns too far.
+  auto worstAround = [&](vtkIdType p, const Vec& x)
+  {
+    double worst = 1.0;
+    const Vec old(points.GetPoint(p));
+    for (vtkIdType i = offsets[p]; i < offsets[p + 1]; ++i)
+    {
+      const vtkIdType t = incident[i];
+      const Vec a = corner(t, 0, p, x), b = corner(t, 1, p, x), c = corner(t, 2, p, x);
+      const Vec before = (corner(t, 1, p, old) - corner(t, 0, p, old))
+                           .Cross(corner(t, 2, p, old) - corner(t, 0, p, old))
+                           .Unit();
+      if ((b - a).Cross(c - a).Unit().Dot(before) < 0.5)
+      {
+        return -1.0;
+      }
+      worst = std::min(worst, SmallestSine(a, b, c));
+    }
+    return worst;
+  };
+
+  vtkIdType moves = 0;
+  for (int sweep = 0; sweep < this->Sweeps; ++sweep)
+  {
+    for (std::size_t l = 0; l < lines.Points.size(); ++l)
+    {
+      const auto& ids = lines.Points[l];
+      const auto& line = features.Lines[l];
+      if (ids.size() < 3)
+      {
+        continue;
+      }
+      // Arc length at the host vertices, and of each line point (found on its
+      // segment: the points are in order along the line).
+      std::vector<double> at(line.Vertices.size(), 0.0);
+      for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
+      {
+        at[i + 1] = at[i] +
+          (Vec(host.GetPoint(line.Vertices[i + 1])) - Vec(host.GetPoint(line.Vertices[i]))).Norm();
+      }
+      std::vector<double> s(ids.size(), 0.0);
+      s.back() = at.back();
+      std::size_t segment = 0;
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+      {
+        const Vec x(points.GetPoint(ids[k]));
+        double best = VTK_DOUBLE_MAX;
+        for (std::size_t i = segment; i + 1 < line.Vertices.size(); ++i)
+        {
+          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
+          const Vec ab = b - a;
+          const double len2 = ab.Dot(ab);
+          const double t = len2 > 0.0 ? std::min(1.0, std::max(0.0, (x - a).Dot(ab) / len2)) : 0.0;
+          const double d = (a + ab * t - x).Norm();
+          if (d < best)
+          {
+            best = d;
+            segment = i;
+            s[k] = at[i] + t * std::sqrt(len2);
+          }
+          if (d <= 1e-12 * (1.0 + at.back()))
+          {
+            break;
+          }
+        }
+      }
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+      {
+        const vtkIdType p = ids[k];
+        if (offsets[p + 1] == offsets[p])
+        {
+          continue;
+        }
+        const double now = worstAround(p, Vec(points.GetPoint(p)));
+        if (!(now < sineLimit))
+        {
+          continue;
+        }
+        double bestWorst = now + 1e-3, bestS = -1.0;
+        for (const double f : { 0.35, 0.42, 0.5, 0.58, 0.65 })
+        {
+          const double target = s[k - 1] + f * (s[k + 1] - s[k - 1]);
+          const std::size_t i = static_cast<std::size_t>(
+            std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(at.size()) - 2,
+              std::max<std::ptrdiff_t>(0,
+                std::upper_bound(at.begin(), at.end(), target) - at.begin() - 1)));
+          const double span = at[i + 1] - at[i];
+          const double t = span > 0.0 ? (target - at[i]) / span : 0.0;
+          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
+          const double worst = worstAround(p, a + (b - a) * t);
+          if (worst > bestWorst)
+          {
+            bestWorst = worst;
+            bestS = target;
+          }
+        }
+        if (bestS < 0.0)
+        {
+          continue;
+        }
+        const std::size_t i = static_cast<std::size_t>(
+          std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(at.size()) - 2,
+            std::max<std::ptrdiff_t>(
+              0, std::upper_bound(at.begin(), at.end(), bestS) - at.begin() - 1)));
+        const double span = at[i + 1] - at[i];
+        const double t = span > 0.0 ? std::min(1.0, std::max(0.0, (bestS - at[i]) / span)) : 0.0;
+        const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
+        const Vec x = a + (b - a) * t;
+        std::copy(&x.x, &x.x + 3, points.X.begin() + 3 * p);
+        vtkRemeshLineDiscretization::LocateOnEdge(host, line.Edges[i], line.Vertices[i], t,
+          points.HostFace[p], points.Bary.data() + 3 * p);
+        s[k] = bestS;
+        ++moves;
+      }
+    }
+  }
+  return moves;
+}
