@@ -20,6 +20,7 @@ set(test_sources
   Cxx/TestRemeshFeatureDetection.cxx
   Cxx/TestRemeshHostPreparation.cxx
   Cxx/TestRemeshHostSurface.cxx
+  Cxx/TestRemeshLineSmoothing.cxx
   Cxx/TestRemeshLocalRemesher.cxx
   Cxx/TestRemeshPatchRecovery.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx

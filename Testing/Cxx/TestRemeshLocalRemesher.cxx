@@ -5,9 +5,6 @@
 #include "RemeshTestStages.h"
 #include "vtkDiscreteSurfaceRemesher.h"
 #include "vtkRemeshHostLocator.h"
-#include "vtkRemeshLineDiscretization.h"
-#include "vtkRemeshLocalRemesher.h"
-#include "vtkRemeshSizingField.h"
 #include "vtkRemeshVector.h"
 
 #include "vtkNew.h"
@@ -16,83 +13,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <set>
 #include <unordered_set>
 
 namespace
 {
 using Vec = vtkRemeshVector;
-
-// Every patch of `input` meshed by the local remesher alone (no front).
-struct Meshed
-{
-  RemeshTestStages Stages;
-  vtkRemeshMeshPoints Points;
-  std::vector<vtkIdType> Triangles;
-  std::vector<vtkIdType> TrianglePatch;
-  std::vector<std::unique_ptr<vtkRemeshHostLocator>> Locators;
-  std::string Problem; ///< the first patch that failed, empty if none
-};
-
-std::unique_ptr<Meshed> MeshLocally(vtkPolyData* input, double h)
-{
-  auto meshed = std::make_unique<Meshed>();
-  meshed->Stages = RemeshTestStages::Run(input);
-  const auto& host = meshed->Stages.Host;
-  const auto& patches = meshed->Stages.Patches;
-  vtkRemeshSizingField size;
-  size.TargetSize = h;
-  const vtkRemeshLinePoints linePoints = vtkRemeshLineDiscretization().Execute(
-    host, meshed->Stages.Features, patches, size, meshed->Points);
-  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
-  {
-    meshed->Locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch));
-    vtkRemeshHostLocator& locator = *meshed->Locators.back();
-    locator.WalkAcceptance = 0.5 * h;
-    std::vector<std::array<vtkIdType, 2>> front;
-    for (const auto& loop : patches.Loops[patch])
-    {
-      for (const auto& use : loop)
-      {
-        const auto& ids = linePoints.Points[use.Line];
-        for (std::size_t i = 0; i + 1 < ids.size(); ++i)
-        {
-          front.push_back(use.Reversed
-              ? std::array<vtkIdType, 2>{ { ids[ids.size() - 1 - i], ids[ids.size() - 2 - i] } }
-              : std::array<vtkIdType, 2>{ { ids[i], ids[i + 1] } });
-        }
-      }
-    }
-    // V - E + F of the patch's host faces.
-    std::set<vtkIdType> vertices;
-    std::set<std::pair<vtkIdType, vtkIdType>> edges;
-    const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
-    for (vtkIdType i = 0; i < patches.PatchFaces.GetRowSize(patch); ++i)
-    {
-      const vtkIdType* corners = host.Triangles.data() + 3 * faces[i];
-      for (int k = 0; k < 3; ++k)
-      {
-        vertices.insert(corners[k]);
-        edges.insert({ std::min(corners[k], corners[(k + 1) % 3]),
-          std::max(corners[k], corners[(k + 1) % 3]) });
-      }
-    }
-    vtkRemeshLocalRemesher remesher;
-    remesher.Patch = patch;
-    remesher.ExpectedEulerCharacteristic = static_cast<long>(vertices.size()) -
-      static_cast<long>(edges.size()) + static_cast<long>(patches.PatchFaces.GetRowSize(patch));
-    vtkRemeshLocalRemesher::Counts counts;
-    const vtkRemeshStatus status = remesher.Execute(locator, host, meshed->Stages.Features, patches,
-      linePoints, size, front, meshed->Points, meshed->Triangles, counts);
-    if (!status.Ok && meshed->Problem.empty())
-    {
-      meshed->Problem = "patch " + std::to_string(patch) + ": " + status.Message;
-    }
-    meshed->TrianglePatch.resize(meshed->Triangles.size() / 3, patch);
-  }
-  return meshed;
-}
+using Meshed = RemeshTestLocal::LocalMesh;
+using RemeshTestLocal::MeshLocally;
 
 Vec PointOf(const Meshed& meshed, vtkIdType id)
 {
