@@ -82,6 +82,162 @@ long PatchEulerCharacteristic(const vtkRemeshHostSurface& host,
   return EulerCharacteristic(triangles);
 }
 
+// The discretised boundary of a patch as directed sides, patch on the left.
+std::vector<std::array<vtkIdType, 2>> PatchFront(
+  const vtkRemeshPatches& patches, const vtkRemeshLinePoints& linePoints, vtkIdType patch)
+{
+  std::vector<std::array<vtkIdType, 2>> front;
+  for (const auto& loop : patches.Loops[patch])
+  {
+    for (const auto& use : loop)
+    {
+      const auto& ids = linePoints.Points[use.Line];
+      for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+      {
+        if (use.Reversed)
+        {
+          front.push_back({ { ids[ids.size() - 1 - i], ids[ids.size() - 2 - i] } });
+        }
+        else
+        {
+          front.push_back({ { ids[i], ids[i + 1] } });
+        }
+      }
+    }
+  }
+  return front;
+}
+
+// Whether the patch holds a pinch corner (parts touching at a point) on none
+// of its lines: a point the front cannot take.
+bool HoldsIsolatedCorner(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  const vtkRemeshLinePoints& linePoints,
+  vtkIdType patch)
+{
+  for (const vtkIdType vertex : linePoints.PinchCorners)
+  {
+    const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
+    const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
+    if (std::none_of(
+          faces, faces + count, [&](vtkIdType face) { return patches.FacePatch[face] == patch; }))
+    {
+      continue;
+    }
+    bool onLoop = false;
+    for (const auto& loop : patches.Loops[patch])
+    {
+      for (const auto& use : loop)
+      {
+        const auto& line = features.Lines[use.Line];
+        onLoop = onLoop || line.Vertices.front() == vertex || line.Vertices.back() == vertex;
+      }
+    }
+    if (!onLoop)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// One patch (paper §3-5, then a fallback): the advancing front, meshed again
+// with a slightly different interior size and first-try angle when it cannot
+// close (4 attempts), then local operations on the patch's host faces. A
+// patch with a pinch corner inside goes the other way round. `warning` says
+// when the fallback meshed it.
+vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  const vtkRemeshLinePoints& linePoints,
+  const vtkRemeshSizingField& size,
+  double minimumAngle,
+  vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles,
+  vtkRemeshAdvancingFront::Counts& frontCounts,
+  vtkRemeshLocalRemesher::Counts& localCounts,
+  vtkIdType& retries,
+  std::string& warning)
+{
+  warning.clear();
+  const vtkIdType patch = locator.GetPatch();
+  const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
+  const std::size_t first = triangles.size() / 3;
+  const vtkIdType firstPoint = points.GetNumberOfPoints();
+  const long euler = PatchEulerCharacteristic(host, patches, patch);
+  auto restart = [&]()
+  {
+    triangles.resize(3 * first);
+    points.Truncate(firstPoint);
+  };
+  auto advance = [&]()
+  {
+    const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
+    const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
+    vtkRemeshStatus result;
+    for (int attempt = 0; attempt < 4; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        restart();
+        ++retries;
+      }
+      vtkRemeshSizingField attemptSize = size;
+      attemptSize.TargetSize *= sizeScale[attempt];
+      vtkRemeshAdvancingFront advancing;
+      advancing.MinimumAngle = minimumAngle * angleScale[attempt];
+      advancing.Patch = patch;
+      advancing.ExpectedEulerCharacteristic = euler;
+      result = advancing.Execute(locator, attemptSize, front, points, triangles, frontCounts);
+      if (result.Ok)
+      {
+        break;
+      }
+    }
+    return result;
+  };
+  auto local = [&]()
+  {
+    restart();
+    vtkRemeshLocalRemesher remesher;
+    remesher.Patch = patch;
+    remesher.ExpectedEulerCharacteristic = euler;
+    return remesher.Execute(
+      locator, host, features, patches, linePoints, size, front, points, triangles, localCounts);
+  };
+  if (HoldsIsolatedCorner(host, features, patches, linePoints, patch))
+  {
+    const vtkRemeshStatus kept = local();
+    if (kept.Ok)
+    {
+      return kept;
+    }
+    restart();
+    const vtkRemeshStatus advanced = advance();
+    return advanced.Ok ? advanced
+                       : vtkRemeshStatus{ false,
+                           "meshing it from its host faces to keep a corner on none of its "
+                           "lines failed (" +
+                             kept.Message + "), and so did the front: " + advanced.Message };
+  }
+  const vtkRemeshStatus advanced = advance();
+  if (advanced.Ok)
+  {
+    return advanced;
+  }
+  const vtkRemeshStatus kept = local();
+  if (kept.Ok)
+  {
+    warning = "the advancing front could not close (" + advanced.Message +
+      "); it was meshed from its host faces instead";
+    return kept;
+  }
+  return { false,
+    advanced.Message + "; meshing it from its host faces failed too: " + kept.Message };
+}
+
 // Field data of the surface recovery and of the fidelity measurement.
 void AddRecoveryValues(vtkFieldData* fieldData,
   const vtkRemeshSurfaceRecovery::Counts& counts,
@@ -193,7 +349,8 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StopTimer();
   const double lineSeconds = timer->GetElapsedTime();
 
-  // 3. An advancing front per patch, from its discretised boundary loops.
+  // 3. An advancing front per patch, from its discretised boundary loops
+  // (local operations on its host faces where the front cannot close).
   timer->StartTimer();
   std::vector<vtkIdType> triangles, trianglePatch, triangleHost;
   // One copy of the host points for the octrees of all patches.
@@ -209,104 +366,13 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     patchLocators.push_back(locators.back().get());
     vtkRemeshHostLocator& locator = *locators.back();
     locator.WalkAcceptance = 0.5 * h;
-    std::vector<std::array<vtkIdType, 2>> front;
-    for (const auto& loop : patches.Loops[patch])
+    std::string warning;
+    const vtkRemeshStatus result = MeshPatch(locator, host, stages.Features, patches, linePoints,
+      size, this->MinimumAngle, points, triangles, frontCounts, localCounts, patchRetries, warning);
+    if (!warning.empty())
     {
-      for (const auto& use : loop)
-      {
-        const auto& ids = linePoints.Points[use.Line];
-        for (std::size_t i = 0; i + 1 < ids.size(); ++i)
-        {
-          if (use.Reversed)
-          {
-            front.push_back({ { ids[ids.size() - 1 - i], ids[ids.size() - 2 - i] } });
-          }
-          else
-          {
-            front.push_back({ { ids[i], ids[i + 1] } });
-          }
-        }
-      }
-    }
-    // A front that cannot close is usually stuck in one unlucky configuration:
-    // the patch is meshed again from its boundary with a slightly different
-    // interior size and first-try angle before it is given up.
-    const std::size_t first = triangles.size() / 3;
-    const vtkIdType firstPoint = points.GetNumberOfPoints();
-    const long euler = PatchEulerCharacteristic(host, patches, patch);
-    const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
-    const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
-    // A pinch corner inside the patch (parts touching at a point, on none of
-    // the patch's lines) is a point the front cannot take: such a patch is
-    // meshed from its host faces.
-    vtkRemeshStatus result{ false, "it holds a corner on none of its lines" };
-    bool isolatedCorner = false;
-    for (const vtkIdType vertex : linePoints.PinchCorners)
-    {
-      const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
-      const vtkIdType count = host.VertexFaces.GetRowSize(vertex);
-      if (std::none_of(faces, faces + count,
-            [&](vtkIdType face) { return patches.FacePatch[face] == patch; }))
-      {
-        continue;
-      }
-      bool onLoop = false;
-      for (const auto& loop : patches.Loops[patch])
-      {
-        for (const auto& use : loop)
-        {
-          const auto& line = stages.Features.Lines[use.Line];
-          onLoop = onLoop || line.Vertices.front() == vertex || line.Vertices.back() == vertex;
-        }
-      }
-      isolatedCorner = isolatedCorner || !onLoop;
-    }
-    for (int attempt = 0; attempt < 4 && !isolatedCorner; ++attempt)
-    {
-      if (attempt > 0)
-      {
-        triangles.resize(3 * first);
-        points.Truncate(firstPoint);
-        ++patchRetries;
-      }
-      vtkRemeshSizingField attemptSize = size;
-      attemptSize.TargetSize *= sizeScale[attempt];
-      vtkRemeshAdvancingFront advancing;
-      advancing.MinimumAngle = this->MinimumAngle * angleScale[attempt];
-      advancing.Patch = patch;
-      advancing.ExpectedEulerCharacteristic = euler;
-      result = advancing.Execute(locator, attemptSize, front, points, triangles, frontCounts);
-      if (result.Ok)
-      {
-        break;
-      }
-    }
-    if (!result.Ok)
-    {
-      // The front could not close: the patch is meshed from its host faces
-      // by local operations instead (always valid, of lower quality).
-      triangles.resize(3 * first);
-      points.Truncate(firstPoint);
-      vtkRemeshLocalRemesher remesher;
-      remesher.Patch = patch;
-      remesher.ExpectedEulerCharacteristic = euler;
-      const vtkRemeshStatus local = remesher.Execute(locator, host, stages.Features, patches,
-        linePoints, size, front, points, triangles, localCounts);
-      if (local.Ok && !isolatedCorner)
-      {
-        vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
-                                 << " host faces): the advancing front could not close ("
-                                 << result.Message
-                                 << "); it was meshed from its host faces instead.");
-      }
-      if (local.Ok)
-      {
-        result = local;
-      }
-      else
-      {
-        result.Message += "; meshing it from its host faces failed too: " + local.Message;
-      }
+      vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
+                               << " host faces): " << warning << ".");
     }
     if (!result.Ok)
     {
