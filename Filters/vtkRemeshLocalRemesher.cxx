@@ -73,6 +73,7 @@ public:
   std::vector<char> Alive;
   std::unordered_set<std::uint64_t> Constrained; ///< line segments, undirected
   std::vector<int> Scratch;
+  bool CheckSides = false; ///< also check the host face under each new triangle
 
   int AddVertex(const vtkRemeshHostPoint& at)
   {
@@ -166,7 +167,20 @@ public:
     {
       return false;
     }
-    return this->FacingAt(corners, xa, xb, xc) > minimumCosine;
+    if (!(this->FacingAt(corners, xa, xb, xc) > minimumCosine))
+    {
+      return false;
+    }
+    // The host face under the centroid must not face the other way: the
+    // smooth normal alone cannot tell the two sides of a thin part apart
+    // (not while the boundary is made to conform: that must succeed).
+    if (!this->CheckSides)
+    {
+      return true;
+    }
+    const Vec centroid = (xa + xb + xc) * (1.0 / 3.0);
+    const vtkRemeshHostPoint under = this->Locator.Project(&centroid.x, this->V[a].Face);
+    return under.Face >= 0 && n.Dot(Vec(this->Locator.FaceNormal(under.Face))) > 0.0;
   }
   /// The facing a change must keep: `wanted`, or the worst of the triangles
   /// it replaces when that is lower already (a change may not make it worse).
@@ -684,6 +698,7 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
   }
 
   // 2. Isotropic remeshing of the inside.
+  mesh.CheckSides = true;
   const double quality = 0.3; // smallest cosine to the smooth normal for a new triangle
   auto splitLong = [&]()
   {
