@@ -51,6 +51,7 @@ struct Vertex
   double Bary[3] = { 0, 0, 0 };
   vtkIdType Global = -1; ///< a line point or corner: its point id
   bool OnLine = false;   ///< on a line of the patch: moves only along it, into a line point
+  bool Pinch = false;    ///< a non-manifold vertex of the host (other parts touch here)
   bool Alive = true;
   std::vector<int> Triangles;
 };
@@ -312,6 +313,13 @@ public:
         {
           return false;
         }
+        // Two pinch corners are joined only where the host joins them: the
+        // parts that touch there may have such an edge of their own.
+        if (ids[k] != w && this->V[ids[k]].Pinch && this->V[w].Pinch &&
+          !this->IsConstrained(ids[k], v))
+        {
+          return false;
+        }
       }
     }
     // Constraints at v move to w.
@@ -385,9 +393,9 @@ public:
       return false;
     }
     this->EdgeTriangles(x, y, this->Scratch);
-    if (!this->Scratch.empty())
+    if (!this->Scratch.empty() || (this->V[x].Pinch && this->V[y].Pinch))
     {
-      return false; // x-y is an edge already
+      return false; // x-y is an edge already, or would join two pinch corners
     }
     minimumCosine = this->Floor(around, minimumCosine);
     const Vec &xa = this->V[a].X, &xb = this->V[b].X, &xx = this->V[x].X, &xy = this->V[y].X;
@@ -523,6 +531,15 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       ids[k] = it->second;
     }
     mesh.AddTriangle(ids[0], ids[1], ids[2]);
+  }
+
+  for (const vtkIdType vertex : linePoints.PinchCorners)
+  {
+    const auto it = local.find(vertex);
+    if (it != local.end())
+    {
+      mesh.V[it->second].Pinch = true;
+    }
   }
 
   // 1. The boundary: line points inserted on the host edges of the lines.
