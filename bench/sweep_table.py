@@ -8,8 +8,9 @@
 SWEEP.json is what ``bench/remesh_sweep.py --json SWEEP.json`` writes. One
 row per run: the issue's figures (mean quality, low-quality fraction, smallest
 angle over all triangles and away from corners, edges in the size band, the
-two-sided distance over h, feature recall and precision, intersecting pairs,
-output triangles per second) and the result. With ``--timings``, a second
+two-sided distance over h, feature recall and precision, intersecting pairs
+of the output and of the prepared input, patches meshed from their host faces
+by the local remesher, output triangles per second) and the result. With ``--timings``, a second
 table gives the stage timings of every successful run (seconds, one thread
 when the sweep ran with ``--threads 1``). A measurement, not a test: exit 0.
 """
@@ -30,22 +31,24 @@ def main(argv=None):
     with open(args.sweep) as stream:
         rows = json.load(stream)["rows"]
     print("| file | h | tris | mean q | q<0.5 | min angle | away from corners | in band "
-          "| d out/h | d in/h | recall | precision | x | tri/s | result |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+          "| d out/h | d in/h | recall | precision | x | x in | local | tri/s | result |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     for r in rows:
         h = "d/%d" % round(1.0 / r["relative"])
         if r["status"] != "ok":
             message = (r.get("message") or r["status"]).replace("|", "/")
-            print("| %s | %s | - | - | - | - | - | - | - | - | - | - | - | - | %s |"
+            print("| %s | %s | - | - | - | - | - | - | - | - | - | - | - | - | - | - | %s |"
                   % (r["file"], h, message[:90]))
             continue
-        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        mesh = (r.get("report") or {}).get("mesh", {})
+        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["file"], h, fmt(r.get("triangles"), "%d"), fmt(r.get("mean_quality"), "%.3f"),
             fmt(r.get("low_quality_fraction"), "%.4f"), fmt(r.get("minimum_angle"), "%.1f"),
             fmt(r.get("minimum_angle_away_from_corners"), "%.1f"), fmt(r.get("edges_in_band"), "%.3f"),
             fmt(r.get("dmax_h"), "%.2g"), fmt(r.get("dback_max_h"), "%.2f"),
             fmt(r.get("feature_recall"), "%.3f"), fmt(r.get("feature_precision"), "%.3f"),
-            fmt(r.get("intersecting_pairs"), "%d"), fmt(r.get("triangles_per_s"), "%.0f"),
+            fmt(r.get("intersecting_pairs"), "%d"), fmt(r.get("intersecting_pairs_in"), "%d"),
+            fmt(mesh.get("local_remeshed_patches"), "%d"), fmt(r.get("triangles_per_s"), "%.0f"),
             "valid" if r.get("valid") == "yes" else "INVALID (%s)" % r.get("valid")))
     if not args.timings:
         return 0
