@@ -288,6 +288,7 @@ void vtkRemeshHostLocator::BuildOctree()
   this->Octree->SetDataSet(patch);
   this->Octree->SetNumberOfCellsPerBucket(8);
   this->Octree->BuildLocator();
+  this->OctreeCell = vtkSmartPointer<vtkGenericCell>::New();
 }
 
 //------------------------------------------------------------------------------
@@ -311,8 +312,7 @@ vtkRemeshHostPoint vtkRemeshHostLocator::Project(const double x[3], vtkIdType hi
   double closest[3], distance2 = 0.0;
   vtkIdType cell = -1;
   int subId = 0;
-  vtkNew<vtkGenericCell> scratch;
-  this->Octree->FindClosestPoint(x, closest, scratch, cell, subId, distance2);
+  this->Octree->FindClosestPoint(x, closest, this->OctreeCell, cell, subId, distance2);
   vtkRemeshHostPoint found;
   if (cell >= 0 && cell < static_cast<vtkIdType>(this->Faces.size()))
   {

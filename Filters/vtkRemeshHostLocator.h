@@ -16,7 +16,8 @@
  * only when neither answers. Counts of each kind are kept.
  *
  * Cost: a walk is a few steps when the hint is close; the octree is built
- * once per patch in O(n log n).
+ * once per patch in O(n log n). Not thread-safe: one locator per thread (it
+ * keeps counts and a scratch cell).
  */
 #ifndef vtkRemeshHostLocator_h
 #define vtkRemeshHostLocator_h
@@ -28,6 +29,7 @@
 #include <vector> // for std::vector
 
 class vtkCellLocator;
+class vtkGenericCell;
 class vtkPoints;
 class vtkRemeshHostSurface;
 
@@ -110,6 +112,9 @@ private:
   std::vector<vtkIdType> VertexSlot; ///< host vertex -> patch vertex (or -1)
   vtkSmartPointer<vtkPoints> Points;
   vtkSmartPointer<vtkCellLocator> Octree;
+  /// Scratch cell of the octree queries, made with the octree: a
+  /// vtkGenericCell per query cost more than the query itself.
+  vtkSmartPointer<vtkGenericCell> OctreeCell;
   Counts QueryCounts;
 };
 
