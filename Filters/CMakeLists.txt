@@ -19,6 +19,7 @@ set(private_classes
   vtkRemeshSurfaceRecovery)
 
 set(private_headers
+  vtkRemeshEdgeSet.h
   vtkRemeshSizingField.h
   vtkRemeshTypes.h)
 

@@ -35,6 +35,7 @@
 #include "vtkRemeshAdvancingFront.h"
 
 #include "vtkMath.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshSizingField.h"
 
@@ -161,6 +162,7 @@ public:
     , Triangles(triangles)
     , Stats(counts)
     , Options(options)
+    , FirstNewPoint(points.GetNumberOfPoints())
   {
     // Cells of two sizes: a search box of a few sizes visits a few cells.
     this->Cell = std::max(2.0 * size.LargestSize(), 1e-300);
@@ -184,7 +186,7 @@ public:
   std::size_t FirstTriangle = 0; ///< where this patch's triangles start
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
-  std::size_t LiveSides() const { return this->SideLookup.size(); }
+  std::size_t LiveSides() const { return this->LiveCount; }
 
 private:
   struct Side
@@ -193,6 +195,7 @@ private:
     bool Alive;
     int Failures;
     double Priority;
+    int NextOut; // the next live side out of A, or -1
   };
   struct Local
   {
@@ -202,6 +205,7 @@ private:
     vtkIdType Face; // host face on this patch
     int Degree;     // live sides at this point
     bool OnLine;    // a corner or line point (its normal is ambiguous)
+    int FirstOut;   // a live side (this, b), or -1; the others follow by NextOut
   };
   struct Candidate
   {
@@ -209,7 +213,43 @@ private:
     double Distance;
   };
 
-  int LocalOf(vtkIdType global);
+  int LocalOf(vtkIdType global, const vtkRemeshHostPoint* where = nullptr);
+  int FindLocal(vtkIdType global) const
+  {
+    if (global >= this->FirstNewPoint)
+    {
+      const std::size_t slot = static_cast<std::size_t>(global - this->FirstNewPoint);
+      return slot < this->NewLocals.size() ? this->NewLocals[slot] : -1;
+    }
+    auto it = this->BoundaryLocals.find(global);
+    return it != this->BoundaryLocals.end() ? it->second : -1;
+  }
+  /// The live side (a, b), or -1.
+  int FindSide(int a, int b) const
+  {
+    for (int id = this->Locals[a].FirstOut; id >= 0; id = this->Sides[id].NextOut)
+    {
+      if (this->Sides[id].B == b)
+      {
+        return id;
+      }
+    }
+    return -1;
+  }
+  /// The live sides in the order they were made.
+  std::vector<int> LiveSideIds() const
+  {
+    std::vector<int> ids;
+    ids.reserve(this->LiveCount);
+    for (std::size_t id = 0; id < this->Sides.size(); ++id)
+    {
+      if (this->Sides[id].Alive)
+      {
+        ids.push_back(static_cast<int>(id));
+      }
+    }
+    return ids;
+  }
   bool IsLinePoint(vtkIdType global) const
   {
     return this->Points.Kind[global] != vtkRemeshPointKind::Interior;
@@ -255,9 +295,16 @@ private:
   double LongestSide = 0.0;   ///< of all sides ever filed (sides are filed by midpoint)
 
   std::vector<Local> Locals;
-  std::unordered_map<vtkIdType, int> GlobalToLocal;
+  // Global -> local point: the points this front makes are numbered on from
+  // FirstNewPoint, so a vector finds them; the boundary points, a few per
+  // patch, go through a map. (Looked up twice per side the front touches.)
+  vtkIdType FirstNewPoint;
+  std::vector<int> NewLocals;
+  std::unordered_map<vtkIdType, int> BoundaryLocals;
+  // Live sides are listed per point (FirstOut, NextOut): a point has one or
+  // two of them, so finding (a, b) is a short walk instead of a hash lookup.
   std::vector<Side> Sides;
-  std::unordered_map<std::uint64_t, int> SideLookup; // live sides by (a, b)
+  std::size_t LiveCount = 0;
   struct GridCell
   {
     std::vector<int> Sides;           // by midpoint
@@ -346,15 +393,16 @@ private:
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
   std::vector<int> ScratchSides, ScratchPoints;
+  std::vector<Candidate> Candidates;
   // Front items and triangles around the side being tried (one gather per
   // side; each candidate picks from these what is near its triangle).
   std::vector<int> NearSides, NearPoints;
   std::vector<vtkIdType> NearTriangles;
   /// Directed edges of this patch's triangles: a new triangle may not repeat
   /// one (that would stack two triangles on one side of an edge).
-  std::unordered_set<std::uint64_t> UsedEdges;
+  vtkRemeshEdgeSet UsedEdges;
   /// Undirected edges of the patch's lines (its initial sides).
-  std::unordered_set<std::uint64_t> LineEdges;
+  vtkRemeshEdgeSet LineEdges;
 
 public:
   static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
@@ -365,12 +413,12 @@ public:
   {
     this->FileTriangle(static_cast<vtkIdType>(this->Triangles.size() / 3), a, b, c);
     this->Triangles.insert(this->Triangles.end(), { a, b, c });
-    this->UsedEdges.insert(EdgeKey(a, b));
-    this->UsedEdges.insert(EdgeKey(b, c));
-    this->UsedEdges.insert(EdgeKey(c, a));
+    this->UsedEdges.Insert(EdgeKey(a, b));
+    this->UsedEdges.Insert(EdgeKey(b, c));
+    this->UsedEdges.Insert(EdgeKey(c, a));
     ++this->Stats.Triangles;
   }
-  bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.count(EdgeKey(a, b)) > 0; }
+  bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.Contains(EdgeKey(a, b)); }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
     const Vec x = (Vec(this->Points.GetPoint(a)) + Vec(this->Points.GetPoint(b)) +
@@ -419,11 +467,11 @@ void Front::Dump(const std::string& path) const
     out << "3 " << this->Triangles[3 * t] << " " << this->Triangles[3 * t + 1] << " "
         << this->Triangles[3 * t + 2] << "\n";
   }
-  out << "LINES " << this->SideLookup.size() << " " << 3 * this->SideLookup.size() << "\n";
-  for (const auto& entry : this->SideLookup)
+  out << "LINES " << this->LiveCount << " " << 3 * this->LiveCount << "\n";
+  for (int id : this->LiveSideIds())
   {
-    out << "2 " << this->Locals[this->Sides[entry.second].A].Global << " "
-        << this->Locals[this->Sides[entry.second].B].Global << "\n";
+    out << "2 " << this->Locals[this->Sides[id].A].Global << " "
+        << this->Locals[this->Sides[id].B].Global << "\n";
   }
 }
 
@@ -525,22 +573,36 @@ void Front::Gather(const Vec& low,
 }
 
 //------------------------------------------------------------------------------
-int Front::LocalOf(vtkIdType global)
+int Front::LocalOf(vtkIdType global, const vtkRemeshHostPoint* where)
 {
-  auto it = this->GlobalToLocal.find(global);
-  if (it != this->GlobalToLocal.end())
+  const int known = this->FindLocal(global);
+  if (known >= 0)
   {
-    return it->second;
+    return known;
   }
-  // A boundary point: its host face and normal on this patch's side.
+  // A boundary point: its host face and normal on this patch's side. A new
+  // point comes with its projection onto the patch (no second one).
   const Vec x(this->Points.GetPoint(global));
-  const vtkRemeshHostPoint where = this->Locator.Project(&x.x, this->Points.HostFace[global]);
+  const vtkRemeshHostPoint host =
+    where ? *where : this->Locator.Project(&x.x, this->Points.HostFace[global]);
   Vec normal;
-  this->Locator.Normal(where.Face, where.Bary, &normal.x);
-  Local local{ global, x, normal, where.Face, 0, this->IsLinePoint(global) };
+  this->Locator.Normal(host.Face, host.Bary, &normal.x);
+  Local local{ global, x, normal, host.Face, 0, this->IsLinePoint(global), -1 };
   const int id = static_cast<int>(this->Locals.size());
   this->Locals.push_back(local);
-  this->GlobalToLocal[global] = id;
+  if (global >= this->FirstNewPoint)
+  {
+    const std::size_t slot = static_cast<std::size_t>(global - this->FirstNewPoint);
+    if (slot >= this->NewLocals.size())
+    {
+      this->NewLocals.resize(slot + 1, -1);
+    }
+    this->NewLocals[slot] = id;
+  }
+  else
+  {
+    this->BoundaryLocals[global] = id;
+  }
   this->Grid[this->CellKey(x)].Points.push_back(id);
   return id;
 }
@@ -551,7 +613,7 @@ int Front::NewPoint(const vtkRemeshHostPoint& where)
   const vtkIdType global = this->Points.Add(
     where.X, where.Face, where.Bary, vtkRemeshPointKind::Interior, this->Options.Patch);
   ++this->Stats.NewPoints;
-  return this->LocalOf(global);
+  return this->LocalOf(global, &where);
 }
 
 //------------------------------------------------------------------------------
@@ -571,16 +633,17 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
   }
   if (initial)
   {
-    this->LineEdges.insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
+    this->LineEdges.Insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
   }
-  if (this->SideLookup.count(this->Key(a, b)))
+  if (this->FindSide(a, b) >= 0)
   {
     return; // the same side twice: keep one
   }
   const double length = (this->Locals[b].X - this->Locals[a].X).Norm();
   const int id = static_cast<int>(this->Sides.size());
-  this->Sides.push_back({ a, b, true, 0, length });
-  this->SideLookup[this->Key(a, b)] = id;
+  this->Sides.push_back({ a, b, true, 0, length, this->Locals[a].FirstOut });
+  this->Locals[a].FirstOut = id;
+  ++this->LiveCount;
   ++this->Locals[a].Degree;
   ++this->Locals[b].Degree;
   this->LongestSide = std::max(this->LongestSide, length);
@@ -594,10 +657,10 @@ void Front::MeshEdge(vtkIdType p, vtkIdType q)
   // A new triangle has the edge p -> q with itself on the left: a live side
   // (p, q) is filled; otherwise the region across the edge is unmeshed and the
   // edge becomes the side (q, p).
-  auto live = this->SideLookup.find(this->Key(this->LocalOf(p), this->LocalOf(q)));
-  if (live != this->SideLookup.end())
+  const int live = this->FindSide(this->LocalOf(p), this->LocalOf(q));
+  if (live >= 0)
   {
-    this->KillSide(live->second);
+    this->KillSide(live);
   }
   else
   {
@@ -611,11 +674,10 @@ void Front::UnmeshEdge(vtkIdType p, vtkIdType q)
   // A removed triangle had the edge p -> q with itself on the left: its region
   // merges with an unmeshed region across the edge (a live side (q, p)),
   // except across a line, which always separates.
-  auto across = this->SideLookup.find(this->Key(this->LocalOf(q), this->LocalOf(p)));
-  if (across != this->SideLookup.end() &&
-      !this->LineEdges.count(EdgeKey(std::min(p, q), std::max(p, q))))
+  const int across = this->FindSide(this->LocalOf(q), this->LocalOf(p));
+  if (across >= 0 && !this->LineEdges.Contains(EdgeKey(std::min(p, q), std::max(p, q))))
   {
-    this->KillSide(across->second);
+    this->KillSide(across);
   }
   else
   {
@@ -632,7 +694,16 @@ void Front::KillSide(int side)
     return;
   }
   s.Alive = false;
-  this->SideLookup.erase(this->Key(s.A, s.B));
+  // Unlink it from the live sides out of A.
+  for (int* link = &this->Locals[s.A].FirstOut; *link >= 0; link = &this->Sides[*link].NextOut)
+  {
+    if (*link == side)
+    {
+      *link = s.NextOut;
+      break;
+    }
+  }
+  --this->LiveCount;
   --this->Locals[s.A].Degree;
   --this->Locals[s.B].Degree;
 }
@@ -1032,7 +1103,7 @@ bool Front::InsertNeedle(int p, int q)
   ids[2] = b;
   for (const std::uint64_t e : { EdgeKey(x, b), EdgeKey(b, a) })
   {
-    this->UsedEdges.insert(e);
+    this->UsedEdges.Insert(e);
   }
   this->AddTriangle(x, y, b);
   this->AddTriangle(y, a, b);
@@ -1100,7 +1171,8 @@ bool Front::TrySide(int side)
   // search, and what lies within half a size of any candidate triangle.
   const Vec pad(search + 0.5 * r, search + 0.5 * r, search + 0.5 * r);
   this->Gather(ideal - pad, ideal + pad, this->NearSides, this->NearPoints, &this->NearTriangles);
-  std::vector<Candidate> candidates;
+  std::vector<Candidate>& candidates = this->Candidates;
+  candidates.clear();
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
   for (int p : this->NearPoints)
   {
@@ -1212,10 +1284,10 @@ bool Front::Reopen(double radius)
   // the stuck sides start again from the first level.
   std::vector<char> near(this->Locals.size(), 0);
   std::vector<int> stuck;
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    stuck.push_back(this->Sides[entry.second].A);
-    stuck.push_back(this->Sides[entry.second].B);
+    stuck.push_back(this->Sides[id].A);
+    stuck.push_back(this->Sides[id].B);
   }
   if (stuck.empty())
   {
@@ -1255,8 +1327,8 @@ bool Front::Reopen(double radius)
     bool remove = false;
     for (int k = 0; k < 3 && !remove; ++k)
     {
-      auto it = this->GlobalToLocal.find(ids[k]);
-      remove = it != this->GlobalToLocal.end() && near[it->second];
+      const int local = this->FindLocal(ids[k]);
+      remove = local >= 0 && near[local];
     }
     if (remove)
     {
@@ -1284,7 +1356,7 @@ bool Front::Reopen(double radius)
   {
     for (int k = 0; k < 3; ++k)
     {
-      this->UsedEdges.erase(EdgeKey(t[k], t[(k + 1) % 3]));
+      this->UsedEdges.Erase(EdgeKey(t[k], t[(k + 1) % 3]));
     }
   }
   for (const auto& t : removed)
@@ -1293,12 +1365,12 @@ bool Front::Reopen(double radius)
     this->UnmeshEdge(t[1], t[2]);
     this->UnmeshEdge(t[2], t[0]);
   }
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    Side& side = this->Sides[entry.second];
+    Side& side = this->Sides[id];
     side.Failures = 0;
     side.Priority = (this->Locals[side.B].X - this->Locals[side.A].X).Norm();
-    this->Push(entry.second);
+    this->Push(id);
   }
   return !removed.empty();
 }
@@ -1310,16 +1382,11 @@ std::string Front::CloseHoles(std::size_t largest)
   // Chain the live sides into loops (each point has one outgoing side when
   // the front is clean; otherwise take the first).
   std::unordered_map<int, std::vector<int>> outgoing;
-  for (const auto& entry : this->SideLookup)
+  const std::vector<int> order = this->LiveSideIds();
+  for (int id : order)
   {
-    outgoing[this->Sides[entry.second].A].push_back(entry.second);
+    outgoing[this->Sides[id].A].push_back(id);
   }
-  std::vector<int> order;
-  for (const auto& entry : this->SideLookup)
-  {
-    order.push_back(entry.second);
-  }
-  std::sort(order.begin(), order.end());
   std::vector<char> used(this->Sides.size(), 0);
   vtkIdType open = 0;
   for (int start : order)
@@ -1378,7 +1445,7 @@ std::string Front::CloseHoles(std::size_t largest)
       side = chosen;
     }
     if (closed && loop.size() == 2 &&
-        !this->LineEdges.count(
+        !this->LineEdges.Contains(
           EdgeKey(std::min(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global),
             std::max(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global))))
     {
@@ -1538,7 +1605,7 @@ std::string Front::CloseHoles(std::size_t largest)
         for (int k = 0; k < 3 && clean; ++k)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-          clean = edges.insert(key).second && !this->UsedEdges.count(key);
+          clean = edges.insert(key).second && !this->UsedEdges.Contains(key);
         }
       }
     }
@@ -1562,7 +1629,7 @@ std::string Front::CloseHoles(std::size_t largest)
   // Clipping one loop may have meshed along the sides of another (two loops
   // that touched, both sides of a line edge): those are closed now.
   this->DropStaleSides();
-  open = static_cast<vtkIdType>(this->SideLookup.size());
+  open = static_cast<vtkIdType>(this->LiveCount);
   return open > 0 ? std::to_string(open) + " front side(s) could not be closed" : std::string();
 }
 
@@ -1572,12 +1639,12 @@ void Front::DropStaleSides()
   // A live side (a, b) says the region on the left of a -> b is unmeshed; if
   // a triangle already runs along a -> b, the side is stale.
   std::vector<int> stale;
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    const Side& side = this->Sides[entry.second];
+    const Side& side = this->Sides[id];
     if (this->Used(this->Locals[side.A].Global, this->Locals[side.B].Global))
     {
-      stale.push_back(entry.second);
+      stale.push_back(id);
     }
   }
   for (int side : stale)
