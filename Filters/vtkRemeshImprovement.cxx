@@ -9,8 +9,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace
 {
@@ -71,49 +69,75 @@ vtkRemeshImprovement::Adjacency vtkRemeshImprovement::BuildAdjacency(
   const vtkRemeshLinePoints& lines,
   const std::vector<vtkIdType>& triangles)
 {
-  std::unordered_set<std::uint64_t> fixed;
+  vtkRemeshEdgeSet fixed;
   for (const auto& line : lines.Points)
   {
     for (std::size_t i = 0; i + 1 < line.size(); ++i)
     {
-      fixed.insert(EdgeKey(line[i], line[i + 1]));
+      fixed.Insert(EdgeKey(line[i], line[i + 1]));
     }
   }
   const vtkIdType halves = static_cast<vtkIdType>(triangles.size());
   auto from = [&](vtkIdType h) { return triangles[h]; };
   auto to = [&](vtkIdType h) { return triangles[h - h % 3 + (h % 3 + 1) % 3]; };
-  std::vector<std::pair<std::uint64_t, vtkIdType>> order(static_cast<std::size_t>(halves));
+  // Half-edges grouped by their smaller point (a counting sort: a few per
+  // point), then by the larger one within each group: linear, where sorting
+  // all half-edges by edge cost most of this function.
+  vtkIdType points = 0;
+  for (vtkIdType id : triangles)
+  {
+    points = std::max(points, id + 1);
+  }
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(points + 1), 0);
   for (vtkIdType h = 0; h < halves; ++h)
   {
-    order[h] = { EdgeKey(from(h), to(h)), h };
+    ++offsets[std::min(from(h), to(h)) + 1];
   }
-  std::sort(order.begin(), order.end());
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    offsets[p + 1] += offsets[p];
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> order(static_cast<std::size_t>(halves));
+  {
+    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+    for (vtkIdType h = 0; h < halves; ++h)
+    {
+      const vtkIdType a = from(h), b = to(h);
+      order[fill[std::min(a, b)]++] = { std::max(a, b), h };
+    }
+  }
   Adjacency adjacency;
   auto& opposite = adjacency.Opposite;
   opposite.assign(static_cast<std::size_t>(halves), -1);
-  adjacency.Edges.reserve(static_cast<std::size_t>(halves));
-  for (std::size_t i = 0; i < order.size();)
+  adjacency.Edges.Reserve(static_cast<std::size_t>(halves / 2 + 1));
+  for (vtkIdType p = 0; p < points; ++p)
   {
-    std::size_t j = i;
-    while (j < order.size() && order[j].first == order[i].first)
+    const auto first = order.begin() + offsets[p], last = order.begin() + offsets[p + 1];
+    std::sort(first, last);
+    for (auto i = first; i != last;)
     {
-      ++j;
-    }
-    adjacency.Edges.insert(order[i].first);
-    const bool onLine = fixed.count(order[i].first) > 0;
-    if (j - i == 2 && !onLine)
-    {
-      opposite[order[i].second] = order[i + 1].second;
-      opposite[order[i + 1].second] = order[i].second;
-    }
-    else if (j - i >= 2 || onLine)
-    {
-      for (std::size_t k = i; k < j; ++k)
+      auto j = i;
+      while (j != last && j->first == i->first)
       {
-        opposite[order[k].second] = -2;
+        ++j;
       }
+      const std::uint64_t key = EdgeKey(p, i->first);
+      adjacency.Edges.Insert(key);
+      const bool onLine = fixed.Contains(key);
+      if (j - i == 2 && !onLine)
+      {
+        opposite[i->second] = (i + 1)->second;
+        opposite[(i + 1)->second] = i->second;
+      }
+      else if (j - i >= 2 || onLine)
+      {
+        for (auto k = i; k != j; ++k)
+        {
+          opposite[k->second] = -2;
+        }
+      }
+      i = j;
     }
-    i = j;
   }
   return adjacency;
 }
@@ -130,6 +154,13 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
   auto& opposite = adjacency.Opposite;
   auto& edges = adjacency.Edges;
   vtkIdType swaps = 0;
+  // Points do not move here, so an edge tried in one pass gives the same
+  // answer in the next unless one of its two triangles changed since (a swap
+  // there, or of a neighbour, which also re-links its opposite half-edge) or
+  // it was refused only because its new edge existed elsewhere. Later passes
+  // try those edges only (the rest of a pass is most of the swap time).
+  const std::size_t count = triangles.size() / 3;
+  std::vector<char> changed(count, 1), changedNext(count, 0);
   for (int pass = 0; pass < passes; ++pass)
   {
     vtkIdType done = 0;
@@ -141,6 +172,10 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
         continue; // each inner edge once; boundaries, lines and junctions never
       }
       const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
+      if (!changed[t1] && !changed[t2])
+      {
+        continue;
+      }
       if (trianglePatch[t1] != trianglePatch[t2])
       {
         continue;
@@ -162,6 +197,14 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       const double* xq = points.GetPoint(q);
       const double* xr = points.GetPoint(r);
       const double* xs = points.GetPoint(s);
+      // The gain first: most edges of a fresh front mesh have none, and it
+      // costs less than the four normals of the shape tests.
+      const double before = std::min(SmallestSine(xp, xq, xr), SmallestSine(xq, xp, xs));
+      if (!(SmallestSine(xr, xp, xs) > before + 0.005) ||
+        !(SmallestSine(xs, xq, xr) > before + 0.005))
+      {
+        continue; // no gain
+      }
       double n1[3], n2[3], m1[3], m2[3];
       Normal(xp, xq, xr, n1);
       Normal(xq, xp, xs, n2);
@@ -177,11 +220,10 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       {
         continue;
       }
-      const double before = std::min(SmallestSine(xp, xq, xr), SmallestSine(xq, xp, xs));
-      const double after = std::min(SmallestSine(xr, xp, xs), SmallestSine(xs, xq, xr));
-      if (!(after > before + 0.005) || edges.count(EdgeKey(r, s)))
+      if (edges.Contains(EdgeKey(r, s)))
       {
-        continue; // no gain, or the new edge exists already
+        changedNext[t1] = 1; // the other edge r - s may be swapped away meanwhile
+        continue;
       }
       // Outer half-edges and their opposites, then the new triangles
       // t1 = (r, p, s) and t2 = (s, q, r) with the new edge between them.
@@ -207,8 +249,11 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       }
       opposite[3 * t1 + 2] = 3 * t2 + 2;
       opposite[3 * t2 + 2] = 3 * t1 + 2;
-      edges.erase(EdgeKey(p, q));
-      edges.insert(EdgeKey(r, s));
+      edges.Erase(EdgeKey(p, q));
+      edges.Insert(EdgeKey(r, s));
+      // Their other edges are tried again, later in this pass and in the next.
+      changed[t1] = changed[t2] = 1;
+      changedNext[t1] = changedNext[t2] = 1;
       ++done;
     }
     swaps += done;
@@ -216,6 +261,8 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
     {
       break;
     }
+    changed.swap(changedNext);
+    std::fill(changedNext.begin(), changedNext.end(), 0);
   }
   return swaps;
 }

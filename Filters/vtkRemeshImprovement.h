@@ -22,11 +22,11 @@
 #define vtkRemeshImprovement_h
 
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkRemeshEdgeSet.h"                        // for vtkRemeshEdgeSet
 #include "vtkRemeshTypes.h"                          // for the structs
 
-#include <cstdint>       // for std::uint64_t
-#include <unordered_set> // for std::unordered_set
-#include <vector>        // for std::vector
+#include <cstdint> // for std::uint64_t
+#include <vector>  // for std::vector
 
 class vtkRemeshHostLocator;
 
@@ -61,7 +61,7 @@ public:
   struct Adjacency
   {
     std::vector<vtkIdType> Opposite;
-    std::unordered_set<std::uint64_t> Edges;
+    vtkRemeshEdgeSet Edges;
   };
   static Adjacency BuildAdjacency(const vtkRemeshLinePoints& lines,
     const std::vector<vtkIdType>& triangles);
