@@ -45,39 +45,57 @@ void AddValue(vtkFieldData* fieldData, const char* name, double value)
 // V - E + F of a triangulation (3 ids per triangle; unused points do not count).
 long EulerCharacteristic(const std::vector<vtkIdType>& triangles)
 {
-  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
-  edges.reserve(triangles.size());
-  std::vector<vtkIdType> vertices(triangles);
-  for (std::size_t t = 0; t < triangles.size() / 3; ++t)
+  std::vector<char> used;
+  for (vtkIdType id : triangles)
   {
-    for (int k = 0; k < 3; ++k)
+    if (static_cast<std::size_t>(id) >= used.size())
     {
-      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+      used.resize(static_cast<std::size_t>(id) + 1, 0);
     }
+    used[id] = 1;
   }
-  std::sort(edges.begin(), edges.end());
-  std::sort(vertices.begin(), vertices.end());
-  const auto e = std::unique(edges.begin(), edges.end()) - edges.begin();
-  const auto v = std::unique(vertices.begin(), vertices.end()) - vertices.begin();
-  return static_cast<long>(v) - static_cast<long>(e) + static_cast<long>(triangles.size() / 3);
+  const long v = static_cast<long>(std::count(used.begin(), used.end(), 1));
+  const long e = static_cast<long>(vtkRemeshAssembly::Edges(triangles).size());
+  return v - e + static_cast<long>(triangles.size() / 3);
 }
 
-// V - E + F of one patch of the host (its faces, their edges and vertices).
-long PatchEulerCharacteristic(const vtkRemeshHostSurface& host,
-  const vtkRemeshPatches& patches,
-  vtkIdType patch)
+// V - E + F of every patch of the host: of its faces, their edges and their
+// vertices, as EulerCharacteristic() counts the patch's triangles. One pass
+// over the host's edge and vertex tables for all patches (counting each patch
+// on its own list of triangles cost a sort of the host per patch).
+std::vector<long> PatchEulerCharacteristics(const vtkRemeshHostSurface& host,
+  const vtkRemeshPatches& patches)
 {
-  const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
-  const vtkIdType count = patches.PatchFaces.GetRowSize(patch);
-  std::vector<vtkIdType> triangles;
-  triangles.reserve(3 * count);
-  for (vtkIdType i = 0; i < count; ++i)
+  std::vector<long> euler(static_cast<std::size_t>(patches.NumberOfPatches), 0);
+  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
-    const vtkIdType* corners = host.Triangles.data() + 3 * faces[i];
-    triangles.insert(triangles.end(), corners, corners + 3);
+    euler[patch] = static_cast<long>(patches.PatchFaces.GetRowSize(patch));
   }
-  return EulerCharacteristic(triangles);
+  // An edge or a vertex counts once for each patch among its faces (a
+  // handful of faces: the distinct patches are found by a scan).
+  std::vector<vtkIdType> seen;
+  auto countPatches = [&](const vtkIdType* faces, vtkIdType count, long sign)
+  {
+    seen.clear();
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const vtkIdType patch = patches.FacePatch[faces[i]];
+      if (patch >= 0 && std::find(seen.begin(), seen.end(), patch) == seen.end())
+      {
+        seen.push_back(patch);
+        euler[patch] += sign;
+      }
+    }
+  };
+  for (vtkIdType edge = 0; edge < host.GetNumberOfEdges(); ++edge)
+  {
+    countPatches(host.EdgeFaces.GetRow(edge), host.EdgeFaces.GetRowSize(edge), -1);
+  }
+  for (vtkIdType vertex = 0; vertex < host.GetNumberOfPoints(); ++vertex)
+  {
+    countPatches(host.VertexFaces.GetRow(vertex), host.VertexFaces.GetRowSize(vertex), +1);
+  }
+  return euler;
 }
 
 // Field data of the surface recovery and of the fidelity measurement.
@@ -200,6 +218,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkIdType patchRetries = 0;
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
+  const std::vector<long> patchEuler = PatchEulerCharacteristics(host, patches);
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
     locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch, hostPoints));
@@ -230,7 +249,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     // interior size and first-try angle before it is given up.
     const std::size_t first = triangles.size() / 3;
     const vtkIdType firstPoint = points.GetNumberOfPoints();
-    const long euler = PatchEulerCharacteristic(host, patches, patch);
+    const long euler = patchEuler[patch];
     const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
     vtkRemeshStatus result;

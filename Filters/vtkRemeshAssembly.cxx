@@ -26,7 +26,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 //------------------------------------------------------------------------------
 void vtkRemeshAssembly::Execute(vtkPolyData* input,
@@ -153,6 +152,60 @@ vtkIdType vtkRemeshAssembly::DropUnusedPoints(vtkRemeshMeshPoints& points,
 }
 
 //------------------------------------------------------------------------------
+std::vector<std::array<vtkIdType, 2>> vtkRemeshAssembly::Edges(
+  const std::vector<vtkIdType>& triangles)
+{
+  // Larger ends grouped by the smaller end: a point has a few edges, so each
+  // group is sorted and made unique on its own (sorting all 3T half-edges,
+  // or a node-based map, cost more than the rest of the assembly).
+  vtkIdType points = 0;
+  for (vtkIdType id : triangles)
+  {
+    points = std::max(points, id + 1);
+  }
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(points + 1), 0);
+  const std::size_t count = triangles.size() / 3;
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++offsets[std::min(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3]) + 1];
+    }
+  }
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    offsets[p + 1] += offsets[p];
+  }
+  std::vector<vtkIdType> ends(3 * count);
+  {
+    std::vector<vtkIdType> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < count; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+        ends[fill[std::min(a, b)]++] = std::max(a, b);
+      }
+    }
+  }
+  std::vector<std::array<vtkIdType, 2>> edges;
+  edges.reserve(3 * count / 2 + 1);
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    const auto first = ends.begin() + offsets[p], last = ends.begin() + offsets[p + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
+    {
+      if (it == first || *it != *(it - 1))
+      {
+        edges.push_back({ { p, *it } });
+      }
+    }
+  }
+  return edges;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints& points,
   const std::vector<vtkIdType>& triangles,
   double h)
@@ -169,7 +222,6 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
   quality.MinimumAngle = 180.0;
   vtkIdType low = 0;
   quality.MinimumAngleAwayFromCorners = 180.0;
-  std::map<std::pair<vtkIdType, vtkIdType>, double> edges;
   for (vtkIdType t = 0; t < n; ++t)
   {
     const double* x[3];
@@ -185,8 +237,6 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
         u[k][c] = x[(k + 1) % 3][c] - x[k][c];
       }
       l2[k] = u[k][0] * u[k][0] + u[k][1] * u[k][1] + u[k][2] * u[k][2];
-      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      edges[{ std::min(a, b), std::max(a, b) }] = std::sqrt(l2[k]);
     }
     const double cross[3] = { u[0][1] * u[2][2] - u[0][2] * u[2][1],
       u[0][2] * u[2][0] - u[0][0] * u[2][2],
@@ -228,10 +278,15 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
   }
   quality.MeanQuality = sum / static_cast<double>(n);
   quality.LowQualityFraction = static_cast<double>(low) / static_cast<double>(n);
+  const std::vector<std::array<vtkIdType, 2>> edges = Edges(triangles);
   vtkIdType inBand = 0;
   for (const auto& edge : edges)
   {
-    inBand += (edge.second >= h / std::sqrt(2.0) && edge.second <= h * std::sqrt(2.0)) ? 1 : 0;
+    const double* a = points.GetPoint(edge[0]);
+    const double* b = points.GetPoint(edge[1]);
+    const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+      (b[2] - a[2]) * (b[2] - a[2]));
+    inBand += (length >= h / std::sqrt(2.0) && length <= h * std::sqrt(2.0)) ? 1 : 0;
   }
   quality.EdgesInBand =
     edges.empty() ? 0.0 : static_cast<double>(inBand) / static_cast<double>(edges.size());

@@ -17,6 +17,7 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkRemeshTypes.h"                          // for the structs
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class vtkPolyData;
@@ -60,6 +61,12 @@ public:
   /// Removes the points no triangle uses (left by a front that was reopened)
   /// and renumbers the triangles; returns how many were removed.
   static vtkIdType DropUnusedPoints(vtkRemeshMeshPoints& points, std::vector<vtkIdType>& triangles);
+
+  /// The edges of a triangulation (3 point ids per triangle), each once as
+  /// (smaller, larger) point id, ordered by smaller then larger id. Linear
+  /// (a counting sort by the smaller point); points no triangle uses do not
+  /// count.
+  static std::vector<std::array<vtkIdType, 2>> Edges(const std::vector<vtkIdType>& triangles);
 
   /// Shape measures of a triangulation; edges judged against size h.
   static Quality Measure(const vtkRemeshMeshPoints& points,
