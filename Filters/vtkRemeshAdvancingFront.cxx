@@ -174,6 +174,18 @@ public:
     }
   }
 
+  /// The patch's bounding box and about how many triangles it will take:
+  /// the grid is dense over the box when that is not much larger.
+  void SetBounds(const double low[3], const double high[3], double triangles)
+  {
+    std::int64_t lo[3], hi[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = this->CellIndex(low[c]) - 1; // a cell of slack for rounding
+      hi[c] = this->CellIndex(high[c]) + 1;
+    }
+    this->Grid.SetDenseRange(lo, hi, static_cast<std::size_t>(std::min(4.0e6, 4096.0 + 8.0 * triangles)));
+  }
   bool Seed();
   void AddSide(vtkIdType a, vtkIdType b, bool initial = false);
   void MeshEdge(vtkIdType p, vtkIdType q);
@@ -255,8 +267,10 @@ private:
     return this->Points.Kind[global] != vtkRemeshPointKind::Interior;
   }
   int NewPoint(const vtkRemeshHostPoint& where);
-  std::uint64_t CellKey(const Vec& x) const;
-  std::uint64_t CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  std::int64_t CellIndex(double coordinate) const
+  {
+    return static_cast<std::int64_t>(std::floor(coordinate / this->Cell));
+  }
   void Gather(const Vec& low,
     const Vec& high,
     std::vector<int>& sides,
@@ -311,38 +325,59 @@ private:
     std::vector<int> Points;          // by position
     std::vector<vtkIdType> Triangles; // by centroid (this patch's triangles)
   };
-  /// Cells by key, open addressing with linear probing (the grid is looked
-  /// up dozens of times per side: a node-based map costs a cache miss each).
+  /// Cells by index (i, j, k). Inside the patch's bounding box, when that
+  /// holds few enough cells, a dense array finds them: a gather visits a box
+  /// of about a hundred cells per side, most of them empty, and a hash probe
+  /// per cell was a fifth of the front. Elsewhere (or for a box too large),
+  /// open addressing with linear probing on a packed key.
   class CellTable
   {
   public:
     std::vector<GridCell> Cells;
-    GridCell& operator[](std::uint64_t key)
+    /// Dense cells for indices low..high (inclusive) if there are at most `limit`.
+    void SetDenseRange(const std::int64_t low[3], const std::int64_t high[3], std::size_t limit)
     {
-      if (2 * (this->Cells.size() + 1) > this->Keys.size())
+      double cells = 1.0;
+      for (int c = 0; c < 3; ++c)
       {
-        this->Grow();
+        cells *= static_cast<double>(high[c] - low[c] + 1);
       }
-      std::size_t slot = this->Slot(key);
-      while (this->Index[slot] >= 0)
+      if (!(cells <= static_cast<double>(limit)) || !this->Cells.empty())
       {
-        if (this->Keys[slot] == key)
-        {
-          return this->Cells[this->Index[slot]];
-        }
-        slot = (slot + 1) & (this->Keys.size() - 1);
+        return;
       }
-      this->Keys[slot] = key;
-      this->Index[slot] = static_cast<int>(this->Cells.size());
-      this->Cells.emplace_back();
-      return this->Cells.back();
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Low[c] = low[c];
+        this->Size[c] = high[c] - low[c] + 1;
+      }
+      this->Dense.assign(static_cast<std::size_t>(cells), -1);
     }
-    GridCell* Find(std::uint64_t key)
+    GridCell& At(std::int64_t i, std::int64_t j, std::int64_t k)
     {
-      if (this->Keys.empty())
+      int* index = this->DenseSlot(i, j, k);
+      if (!index)
+      {
+        index = &this->HashSlot(Key(i, j, k));
+      }
+      if (*index < 0)
+      {
+        *index = static_cast<int>(this->Cells.size());
+        this->Cells.emplace_back();
+      }
+      return this->Cells[*index];
+    }
+    GridCell* Find(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      if (const int* index = this->DenseSlot(i, j, k))
+      {
+        return *index >= 0 ? &this->Cells[*index] : nullptr;
+      }
+      if (this->HashCount == 0)
       {
         return nullptr;
       }
+      const std::uint64_t key = Key(i, j, k);
       for (std::size_t slot = this->Slot(key); this->Index[slot] >= 0;
            slot = (slot + 1) & (this->Keys.size() - 1))
       {
@@ -354,10 +389,103 @@ private:
       return nullptr;
     }
 
+    /// Calls visit(cell) for each cell that exists in the box of indices
+    /// low..high, in (i, j, k) order.
+    template <typename Visit>
+    void ForEach(const std::int64_t low[3], const std::int64_t high[3], Visit&& visit)
+    {
+      if (this->HashCount > 0 || this->Dense.empty())
+      {
+        for (std::int64_t i = low[0]; i <= high[0]; ++i)
+        {
+          for (std::int64_t j = low[1]; j <= high[1]; ++j)
+          {
+            for (std::int64_t k = low[2]; k <= high[2]; ++k)
+            {
+              if (GridCell* cell = this->Find(i, j, k))
+              {
+                visit(*cell);
+              }
+            }
+          }
+        }
+        return;
+      }
+      // Every cell is in the dense part: the box clipped to it, row by row.
+      std::int64_t lo[3], hi[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::max(low[c], this->Low[c]) - this->Low[c];
+        hi[c] = std::min(high[c], this->Low[c] + this->Size[c] - 1) - this->Low[c];
+        if (lo[c] > hi[c])
+        {
+          return;
+        }
+      }
+      for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      {
+        for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        {
+          const int* row =
+            this->Dense.data() + static_cast<std::size_t>((i * this->Size[1] + j) * this->Size[2]);
+          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+          {
+            if (row[k] >= 0)
+            {
+              visit(this->Cells[row[k]]);
+            }
+          }
+        }
+      }
+    }
+
   private:
+    std::vector<int> Dense; // into Cells, -1 for an empty cell
+    std::int64_t Low[3] = { 0, 0, 0 };
+    std::int64_t Size[3] = { 0, 0, 0 };
     std::vector<std::uint64_t> Keys;
     std::vector<int> Index; // into Cells, -1 for an empty slot
+    std::size_t HashCount = 0;
     int Shift = 64;
+    static std::uint64_t Key(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      const std::uint64_t mask = (1u << 21) - 1;
+      return ((static_cast<std::uint64_t>(i) & mask) << 42) |
+        ((static_cast<std::uint64_t>(j) & mask) << 21) | (static_cast<std::uint64_t>(k) & mask);
+    }
+    int* DenseSlot(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      i -= this->Low[0];
+      j -= this->Low[1];
+      k -= this->Low[2];
+      if (i < 0 || j < 0 || k < 0 || i >= this->Size[0] || j >= this->Size[1] || k >= this->Size[2])
+      {
+        return nullptr;
+      }
+      return &this->Dense[static_cast<std::size_t>((i * this->Size[1] + j) * this->Size[2] + k)];
+    }
+    /// The slot of `key` in the hash part, made (holding -1) if it is new.
+    int& HashSlot(std::uint64_t key)
+    {
+      if (2 * (this->HashCount + 1) > this->Keys.size())
+      {
+        this->Grow();
+      }
+      std::size_t slot = this->Slot(key);
+      while (this->Index[slot] >= 0)
+      {
+        if (this->Keys[slot] == key)
+        {
+          return this->Index[slot];
+        }
+        slot = (slot + 1) & (this->Keys.size() - 1);
+      }
+      // Index[slot] stays -1 until the caller stores the new cell there; it
+      // does so before the next call.
+      this->Keys[slot] = key;
+      ++this->HashCount;
+      return this->Index[slot];
+    }
     std::size_t Slot(std::uint64_t key) const
     {
       return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> this->Shift);
@@ -390,6 +518,10 @@ private:
     }
   };
   CellTable Grid;
+  GridCell& CellAt(const Vec& x)
+  {
+    return this->Grid.At(this->CellIndex(x.x), this->CellIndex(x.y), this->CellIndex(x.z));
+  }
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
   std::vector<int> ScratchSides, ScratchPoints;
@@ -424,7 +556,7 @@ public:
     const Vec x = (Vec(this->Points.GetPoint(a)) + Vec(this->Points.GetPoint(b)) +
                     Vec(this->Points.GetPoint(c))) *
                   (1.0 / 3.0);
-    this->Grid[this->CellKey(x)].Triangles.push_back(t);
+    this->CellAt(x).Triangles.push_back(t);
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
   bool InsertNeedle(int p, int q);
@@ -476,22 +608,6 @@ void Front::Dump(const std::string& path) const
 }
 
 //------------------------------------------------------------------------------
-std::uint64_t Front::CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const
-{
-  const std::uint64_t mask = (1u << 21) - 1;
-  return ((static_cast<std::uint64_t>(i) & mask) << 42) |
-         ((static_cast<std::uint64_t>(j) & mask) << 21) | (static_cast<std::uint64_t>(k) & mask);
-}
-
-//------------------------------------------------------------------------------
-std::uint64_t Front::CellKey(const Vec& x) const
-{
-  return this->CellKey(static_cast<std::int64_t>(std::floor(x.x / this->Cell)),
-    static_cast<std::int64_t>(std::floor(x.y / this->Cell)),
-    static_cast<std::int64_t>(std::floor(x.z / this->Cell)));
-}
-
-//------------------------------------------------------------------------------
 void Front::Gather(const Vec& low,
   const Vec& high,
   std::vector<int>& sides,
@@ -533,43 +649,31 @@ void Front::Gather(const Vec& low,
     }
     return;
   }
-  const std::int64_t i0 = static_cast<std::int64_t>(std::floor((low.x - margin) / this->Cell));
-  const std::int64_t i1 = static_cast<std::int64_t>(std::floor((high.x + margin) / this->Cell));
-  const std::int64_t j0 = static_cast<std::int64_t>(std::floor((low.y - margin) / this->Cell));
-  const std::int64_t j1 = static_cast<std::int64_t>(std::floor((high.y + margin) / this->Cell));
-  const std::int64_t k0 = static_cast<std::int64_t>(std::floor((low.z - margin) / this->Cell));
-  const std::int64_t k1 = static_cast<std::int64_t>(std::floor((high.z + margin) / this->Cell));
-  for (std::int64_t i = i0; i <= i1; ++i)
-  {
-    for (std::int64_t j = j0; j <= j1; ++j)
+  const std::int64_t first[3] = { this->CellIndex(low.x - margin),
+    this->CellIndex(low.y - margin), this->CellIndex(low.z - margin) };
+  const std::int64_t last[3] = { this->CellIndex(high.x + margin),
+    this->CellIndex(high.y + margin), this->CellIndex(high.z + margin) };
+  this->Grid.ForEach(first, last,
+    [&](GridCell& cell)
     {
-      for (std::int64_t k = k0; k <= k1; ++k)
+      auto& list = cell.Sides;
+      // Drop dead sides while passing by.
+      list.erase(
+        std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
+        list.end());
+      sides.insert(sides.end(), list.begin(), list.end());
+      for (int id : cell.Points)
       {
-        GridCell* cell = this->Grid.Find(this->CellKey(i, j, k));
-        if (!cell)
+        if (this->Locals[id].Degree > 0)
         {
-          continue;
-        }
-        auto& list = cell->Sides;
-        // Drop dead sides while passing by.
-        list.erase(
-          std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
-          list.end());
-        sides.insert(sides.end(), list.begin(), list.end());
-        for (int id : cell->Points)
-        {
-          if (this->Locals[id].Degree > 0)
-          {
-            points.push_back(id);
-          }
-        }
-        if (triangles)
-        {
-          triangles->insert(triangles->end(), cell->Triangles.begin(), cell->Triangles.end());
+          points.push_back(id);
         }
       }
-    }
-  }
+      if (triangles)
+      {
+        triangles->insert(triangles->end(), cell.Triangles.begin(), cell.Triangles.end());
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -603,7 +707,7 @@ int Front::LocalOf(vtkIdType global, const vtkRemeshHostPoint* where)
   {
     this->BoundaryLocals[global] = id;
   }
-  this->Grid[this->CellKey(x)].Points.push_back(id);
+  this->CellAt(x).Points.push_back(id);
   return id;
 }
 
@@ -647,7 +751,7 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
   ++this->Locals[a].Degree;
   ++this->Locals[b].Degree;
   this->LongestSide = std::max(this->LongestSide, length);
-  this->Grid[this->CellKey((this->Locals[a].X + this->Locals[b].X) * 0.5)].Sides.push_back(id);
+  this->CellAt((this->Locals[a].X + this->Locals[b].X) * 0.5).Sides.push_back(id);
   this->Push(id);
 }
 
@@ -1306,7 +1410,7 @@ bool Front::Reopen(double radius)
       {
         for (std::int64_t k = ck - reach; k <= ck + reach; ++k)
         {
-          GridCell* cell = this->Grid.Find(this->CellKey(i, j, k));
+          GridCell* cell = this->Grid.Find(i, j, k);
           if (!cell)
           {
             continue;
@@ -1663,52 +1767,61 @@ vtkRemeshStatus CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& fron
   std::size_t first,
   long expected)
 {
-  std::unordered_map<std::uint64_t, int> directed;
-  std::unordered_set<vtkIdType> vertices;
+  // Flat sets (vtkRemeshEdgeSet): node-based maps here cost as much as a
+  // tenth of the front on patches of many small triangles.
+  const std::size_t count = triangles.size() / 3 - first;
+  vtkRemeshEdgeSet directed;
+  directed.Reserve(3 * count);
   const auto key = &Front::EdgeKey;
   for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
-      ++directed[key(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3])];
-      vertices.insert(triangles[3 * t + k]);
+      if (!directed.Insert(key(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3])))
+      {
+        return { false, "its closed front leaves a fold or a hole" }; // a directed edge twice
+      }
     }
   }
-  std::unordered_set<std::uint64_t> boundary;
+  vtkRemeshEdgeSet boundary;
   for (const auto& side : front)
   {
     if (side[0] != side[1])
     {
-      boundary.insert(key(side[0], side[1]));
+      boundary.Insert(key(side[0], side[1]));
     }
   }
   for (const auto& side : dropped)
   {
-    boundary.erase(key(side[0], side[1]));
+    boundary.Erase(key(side[0], side[1]));
   }
   long edges = 0;
-  for (const auto& entry : directed)
+  for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
-    const vtkIdType a = static_cast<vtkIdType>(entry.first >> 32);
-    const vtkIdType b =
-      static_cast<vtkIdType>((entry.first ^ (static_cast<std::uint64_t>(a) << 32)));
-    const auto reverse = directed.find(key(b, a));
-    const int across = reverse == directed.end() ? 0 : reverse->second;
-    if (entry.second != 1 || across > 1 || (across == 0 && !boundary.count(entry.first)))
+    for (int k = 0; k < 3; ++k)
     {
-      return { false, "its closed front leaves a fold or a hole" };
+      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      const bool across = directed.Contains(key(b, a));
+      if (!across && !boundary.Contains(key(a, b)))
+      {
+        return { false, "its closed front leaves a fold or a hole" };
+      }
+      edges += across ? (a < b ? 1 : 0) : 1;
     }
-    edges += across == 1 ? (a < b ? 1 : 0) : 1;
   }
-  for (std::uint64_t side : boundary)
+  for (const auto& side : front)
   {
-    if (!directed.count(side))
+    if (side[0] != side[1] && boundary.Contains(key(side[0], side[1])) &&
+      !directed.Contains(key(side[0], side[1])))
     {
       return { false, "its closed front misses part of its boundary" };
     }
   }
-  const long euler =
-    static_cast<long>(vertices.size()) - edges + static_cast<long>(triangles.size() / 3 - first);
+  std::vector<vtkIdType> vertices(triangles.begin() + 3 * first, triangles.end());
+  std::sort(vertices.begin(), vertices.end());
+  const long points =
+    static_cast<long>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+  const long euler = points - edges + static_cast<long>(count);
   if (expected != VTK_LONG_MAX && euler != expected)
   {
     return { false,
@@ -1729,6 +1842,31 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
 {
   Front state(locator, size, points, triangles, counts, *this);
   const std::size_t first = triangles.size() / 3;
+  // The patch's area bounds the number of triangles the front can make.
+  double area = 0.0;
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType f : locator.GetFaces())
+  {
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double bary[3] = { 0, 0, 0 };
+      bary[k] = 1.0;
+      locator.Evaluate(f, bary, corner[k]);
+      for (int c = 0; c < 3; ++c)
+      {
+        low[c] = std::min(low[c], corner[k][c]);
+        high[c] = std::max(high[c], corner[k][c]);
+      }
+    }
+    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
+    area += 0.5 * u.Cross(v).Norm();
+  }
+  if (!locator.GetFaces().empty())
+  {
+    state.SetBounds(low, high, area / (0.433 * size.LargestSize() * size.LargestSize()));
+  }
   if (front.empty())
   {
     if (!state.Seed())
@@ -1739,20 +1877,6 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   for (const auto& side : front)
   {
     state.AddSide(side[0], side[1], true);
-  }
-  // The patch's area bounds the number of triangles the front can make.
-  double area = 0.0;
-  for (vtkIdType f : locator.GetFaces())
-  {
-    double corner[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      double bary[3] = { 0, 0, 0 };
-      bary[k] = 1.0;
-      locator.Evaluate(f, bary, corner[k]);
-    }
-    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
-    area += 0.5 * u.Cross(v).Norm();
   }
   const double h = size.LargestSize();
   const double smallest = std::max(size.MinimumSize, 0.5 * h);
