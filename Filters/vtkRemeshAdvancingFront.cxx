@@ -162,6 +162,7 @@ public:
     , Triangles(triangles)
     , Stats(counts)
     , Options(options)
+    , FirstTriangle(triangles.size() / 3)
     , FirstNewPoint(points.GetNumberOfPoints())
   {
     // Cells of two sizes: a search box of a few sizes visits a few cells.
@@ -195,7 +196,7 @@ public:
   std::string CloseHoles(std::size_t largest);
   /// Writes the patch's triangles and the live sides (legacy VTK, ASCII).
   void Dump(const std::string& path) const;
-  std::size_t FirstTriangle = 0; ///< where this patch's triangles start
+  std::size_t FirstTriangle; ///< where this patch's triangles start
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
   std::size_t LiveSides() const { return this->LiveCount; }
@@ -553,10 +554,32 @@ public:
   bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.Contains(EdgeKey(a, b)); }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
-    const Vec x = (Vec(this->Points.GetPoint(a)) + Vec(this->Points.GetPoint(b)) +
-                    Vec(this->Points.GetPoint(c))) *
-                  (1.0 / 3.0);
-    this->CellAt(x).Triangles.push_back(t);
+    this->SetShape(t, a, b, c);
+    this->CellAt(this->Shapes[t - this->FirstTriangle].Centroid).Triangles.push_back(t);
+  }
+  /// What OverlapsMesh() asks of a triangle made here before it looks at its
+  /// points, kept per triangle (points do not move during the front): it was
+  /// recomputed for every near triangle of every candidate.
+  struct Shape
+  {
+    Vec Low, High; // bounding box
+    Vec Normal;    // unit
+    Vec Centroid;
+  };
+  std::vector<Shape> Shapes; ///< per triangle of this patch, from FirstTriangle
+  void SetShape(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    const std::size_t slot = static_cast<std::size_t>(t) - this->FirstTriangle;
+    if (slot >= this->Shapes.size())
+    {
+      this->Shapes.resize(slot + 1);
+    }
+    const Vec p(this->Points.GetPoint(a)), q(this->Points.GetPoint(b)), w(this->Points.GetPoint(c));
+    Shape& shape = this->Shapes[slot];
+    shape.Low = Vec(std::min({ p.x, q.x, w.x }), std::min({ p.y, q.y, w.y }), std::min({ p.z, q.z, w.z }));
+    shape.High = Vec(std::max({ p.x, q.x, w.x }), std::max({ p.y, q.y, w.y }), std::max({ p.z, q.z, w.z }));
+    shape.Normal = (q - p).Cross(w - p).Unit();
+    shape.Centroid = (p + q + w) * (1.0 / 3.0);
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
   bool InsertNeedle(int p, int q);
@@ -1116,23 +1139,19 @@ bool Front::OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r)
   };
   for (vtkIdType t : this->NearTriangles)
   {
-    const vtkIdType* ids = this->Triangles.data() + 3 * t;
-    const Vec p(this->Points.GetPoint(ids[0]));
-    const Vec q(this->Points.GetPoint(ids[1]));
-    const Vec w(this->Points.GetPoint(ids[2]));
-    if (std::max({ p.x, q.x, w.x }) < low.x || std::min({ p.x, q.x, w.x }) > high.x ||
-        std::max({ p.y, q.y, w.y }) < low.y || std::min({ p.y, q.y, w.y }) > high.y ||
-        std::max({ p.z, q.z, w.z }) < low.z || std::min({ p.z, q.z, w.z }) > high.z)
+    const Shape& shape = this->Shapes[static_cast<std::size_t>(t) - this->FirstTriangle];
+    if (shape.High.x < low.x || shape.Low.x > high.x || shape.High.y < low.y ||
+      shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
     {
       continue; // boxes apart
     }
-    const Vec other = (q - p).Cross(w - p).Unit();
-    if (other.Dot(normal) < 0.5 ||
-        std::fabs(((p + q + w) * (1.0 / 3.0) - ax).Dot(normal)) > 0.5 * r)
+    if (shape.Normal.Dot(normal) < 0.5 || std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
     {
       continue; // another layer or a part turned away: the front checks see to those
     }
-    const P2 theirs[3] = { to2D(p), to2D(q), to2D(w) };
+    const vtkIdType* ids = this->Triangles.data() + 3 * t;
+    const P2 theirs[3] = { to2D(Vec(this->Points.GetPoint(ids[0]))),
+      to2D(Vec(this->Points.GetPoint(ids[1]))), to2D(Vec(this->Points.GetPoint(ids[2]))) };
     if (!separated(mine, theirs) && !separated(theirs, mine))
     {
       return true;
@@ -1205,6 +1224,7 @@ bool Front::InsertNeedle(int p, int q)
   ids[0] = a;
   ids[1] = x;
   ids[2] = b;
+  this->SetShape(static_cast<vtkIdType>(best), a, x, b); // it stays filed where it was
   for (const std::uint64_t e : { EdgeKey(x, b), EdgeKey(b, a) })
   {
     this->UsedEdges.Insert(e);
@@ -1882,7 +1902,6 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   const double smallest = std::max(size.MinimumSize, 0.5 * h);
   const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
                           static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
-  state.FirstTriangle = first;
   // Advance, close what is left by ear clipping; where the front is still
   // stuck, remove the triangles around it and advance again, over a wider
   // region each round.
