@@ -272,11 +272,9 @@ private:
   {
     return static_cast<std::int64_t>(std::floor(coordinate / this->Cell));
   }
-  void Gather(const Vec& low,
-    const Vec& high,
-    std::vector<int>& sides,
-    std::vector<int>& points,
-    std::vector<vtkIdType>* triangles = nullptr);
+  void GatherPoints(const Vec& ideal, double pad, double search);
+  template <typename Visit>
+  void VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit);
   bool TrySide(int side);
   bool Valid(int a,
     int b,
@@ -529,8 +527,16 @@ private:
   std::vector<Candidate> Candidates;
   // Front items and triangles around the side being tried (one gather per
   // side; each candidate picks from these what is near its triangle).
-  std::vector<int> NearSides, NearPoints;
-  std::vector<vtkIdType> NearTriangles;
+  std::vector<int> NearPoints;
+  // The cells around the side being tried (or all of them): its candidate
+  // triangles are checked against what lies there, each asking the grid for
+  // its own smaller box (a flat list of everything near the side made each
+  // candidate scan several times more items than its box holds).
+  bool NearAll = false;
+  std::int64_t NearFirst[3], NearLast[3];
+  /// Largest distance, along an axis, from a triangle's centroid (its grid
+  /// position) to a corner: how far to look for triangles that reach a box.
+  double TriangleReach = 0.0;
   /// Directed edges of this patch's triangles: a new triangle may not repeat
   /// one (that would stack two triangles on one side of an edge).
   vtkRemeshEdgeSet UsedEdges;
@@ -580,6 +586,10 @@ public:
     shape.High = Vec(std::max({ p.x, q.x, w.x }), std::max({ p.y, q.y, w.y }), std::max({ p.z, q.z, w.z }));
     shape.Normal = (q - p).Cross(w - p).Unit();
     shape.Centroid = (p + q + w) * (1.0 / 3.0);
+    this->TriangleReach = std::max({ this->TriangleReach, shape.High.x - shape.Centroid.x,
+      shape.High.y - shape.Centroid.y, shape.High.z - shape.Centroid.z,
+      shape.Centroid.x - shape.Low.x, shape.Centroid.y - shape.Low.y,
+      shape.Centroid.z - shape.Low.z });
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
   bool InsertNeedle(int p, int q);
@@ -631,72 +641,71 @@ void Front::Dump(const std::string& path) const
 }
 
 //------------------------------------------------------------------------------
-void Front::Gather(const Vec& low,
-  const Vec& high,
-  std::vector<int>& sides,
-  std::vector<int>& points,
-  std::vector<vtkIdType>* triangles)
+void Front::GatherPoints(const Vec& ideal, double pad, double search)
 {
-  sides.clear();
-  points.clear();
-  if (triangles)
-  {
-    triangles->clear();
-  }
-  // Sides are filed by midpoint, triangles by centroid: widen by the longest side.
-  const double margin = (triangles ? 1.0 : 0.5) * this->LongestSide;
+  // Everything a candidate's checks may look at lies within `pad` of the
+  // ideal point, widened by the longest side (sides are filed by midpoint,
+  // triangles by centroid): those cells are noted for VisitNear(). The
+  // candidates themselves are the live points within `search`.
+  this->NearPoints.clear();
+  const Vec low = ideal - Vec(pad, pad, pad), high = ideal + Vec(pad, pad, pad);
+  const double margin = this->LongestSide;
   const double span = std::max({ high.x - low.x, high.y - low.y, high.z - low.z }) + 2 * margin;
-  if (!(span < 24.0 * this->Cell))
+  this->NearAll = !(span < 24.0 * this->Cell);
+  if (this->NearAll)
   {
     // A box of more cells than the grid holds: visit what there is.
-    for (auto& cell : this->Grid.Cells)
-    {
-      for (int id : cell.Sides)
-      {
-        if (this->Sides[id].Alive)
-        {
-          sides.push_back(id);
-        }
-      }
-    }
     for (std::size_t id = 0; id < this->Locals.size(); ++id)
     {
       if (this->Locals[id].Degree > 0)
       {
-        points.push_back(static_cast<int>(id));
+        this->NearPoints.push_back(static_cast<int>(id));
       }
-    }
-    for (std::size_t t = this->FirstTriangle; triangles && t < this->Triangles.size() / 3; ++t)
-    {
-      triangles->push_back(static_cast<vtkIdType>(t));
     }
     return;
   }
-  const std::int64_t first[3] = { this->CellIndex(low.x - margin),
-    this->CellIndex(low.y - margin), this->CellIndex(low.z - margin) };
-  const std::int64_t last[3] = { this->CellIndex(high.x + margin),
-    this->CellIndex(high.y + margin), this->CellIndex(high.z + margin) };
-  this->Grid.ForEach(first, last,
+  this->NearFirst[0] = this->CellIndex(low.x - margin);
+  this->NearFirst[1] = this->CellIndex(low.y - margin);
+  this->NearFirst[2] = this->CellIndex(low.z - margin);
+  this->NearLast[0] = this->CellIndex(high.x + margin);
+  this->NearLast[1] = this->CellIndex(high.y + margin);
+  this->NearLast[2] = this->CellIndex(high.z + margin);
+  const double reach = search * (1.0 + 1e-9);
+  this->VisitNear(ideal - Vec(reach, reach, reach), ideal + Vec(reach, reach, reach), 0.0,
     [&](GridCell& cell)
     {
-      auto& list = cell.Sides;
-      // Drop dead sides while passing by.
-      list.erase(
-        std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
-        list.end());
-      sides.insert(sides.end(), list.begin(), list.end());
       for (int id : cell.Points)
       {
         if (this->Locals[id].Degree > 0)
         {
-          points.push_back(id);
+          this->NearPoints.push_back(id);
         }
       }
-      if (triangles)
-      {
-        triangles->insert(triangles->end(), cell.Triangles.begin(), cell.Triangles.end());
-      }
     });
+}
+
+//------------------------------------------------------------------------------
+template <typename Visit>
+void Front::VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit)
+{
+  if (this->NearAll)
+  {
+    for (auto& cell : this->Grid.Cells)
+    {
+      visit(cell);
+    }
+    return;
+  }
+  const std::int64_t first[3] = { std::max(this->CellIndex(low.x - margin), this->NearFirst[0]),
+    std::max(this->CellIndex(low.y - margin), this->NearFirst[1]),
+    std::max(this->CellIndex(low.z - margin), this->NearFirst[2]) };
+  const std::int64_t last[3] = { std::min(this->CellIndex(high.x + margin), this->NearLast[0]),
+    std::min(this->CellIndex(high.y + margin), this->NearLast[1]),
+    std::min(this->CellIndex(high.z + margin), this->NearLast[2]) };
+  if (first[0] <= last[0] && first[1] <= last[1] && first[2] <= last[2])
+  {
+    this->Grid.ForEach(first, last, visit);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -955,30 +964,40 @@ bool Front::Valid(int a,
       return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
     };
     this->ScratchPoints.clear();
-    for (int p : this->NearPoints)
-    {
-      if (this->Locals[p].Degree > 0 && inBox(this->Locals[p].X))
+    this->VisitNear(lo, hi, 0.0,
+      [&](GridCell& cell)
       {
-        this->ScratchPoints.push_back(p);
-      }
-    }
+        for (int p : cell.Points)
+        {
+          if (this->Locals[p].Degree > 0 && inBox(this->Locals[p].X))
+          {
+            this->ScratchPoints.push_back(p);
+          }
+        }
+      });
+    // A side reaches the box only if its midpoint lies within half a side of it.
     this->ScratchSides.clear();
-    for (int id : this->NearSides)
-    {
-      const Side& other = this->Sides[id];
-      if (!other.Alive)
+    this->VisitNear(lo, hi, 0.5 * this->LongestSide * (1.0 + 1e-9),
+      [&](GridCell& cell)
       {
-        continue;
-      }
-      const Vec& u = this->Locals[other.A].X;
-      const Vec& v = this->Locals[other.B].X;
-      if (std::max(u.x, v.x) < lo.x || std::min(u.x, v.x) > hi.x || std::max(u.y, v.y) < lo.y ||
-          std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
-      {
-        continue;
-      }
-      this->ScratchSides.push_back(id);
-    }
+        auto& list = cell.Sides;
+        // Drop dead sides while passing by.
+        list.erase(std::remove_if(list.begin(), list.end(),
+                     [&](int id) { return !this->Sides[id].Alive; }),
+          list.end());
+        for (int id : list)
+        {
+          const Side& other = this->Sides[id];
+          const Vec& u = this->Locals[other.A].X;
+          const Vec& v = this->Locals[other.B].X;
+          if (std::max(u.x, v.x) < lo.x || std::min(u.x, v.x) > hi.x || std::max(u.y, v.y) < lo.y ||
+            std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
+          {
+            continue;
+          }
+          this->ScratchSides.push_back(id);
+        }
+      });
   }
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
   auto visible = [&](int p)
@@ -1137,27 +1156,34 @@ bool Front::OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r)
     }
     return false;
   };
-  for (vtkIdType t : this->NearTriangles)
-  {
-    const Shape& shape = this->Shapes[static_cast<std::size_t>(t) - this->FirstTriangle];
-    if (shape.High.x < low.x || shape.Low.x > high.x || shape.High.y < low.y ||
-      shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
+  bool overlaps = false;
+  this->VisitNear(low, high, this->TriangleReach * (1.0 + 1e-9),
+    [&](GridCell& cell)
     {
-      continue; // boxes apart
-    }
-    if (shape.Normal.Dot(normal) < 0.5 || std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
-    {
-      continue; // another layer or a part turned away: the front checks see to those
-    }
-    const vtkIdType* ids = this->Triangles.data() + 3 * t;
-    const P2 theirs[3] = { to2D(Vec(this->Points.GetPoint(ids[0]))),
-      to2D(Vec(this->Points.GetPoint(ids[1]))), to2D(Vec(this->Points.GetPoint(ids[2]))) };
-    if (!separated(mine, theirs) && !separated(theirs, mine))
-    {
-      return true;
-    }
-  }
-  return false;
+      for (vtkIdType t : cell.Triangles)
+      {
+        if (overlaps)
+        {
+          return;
+        }
+        const Shape& shape = this->Shapes[static_cast<std::size_t>(t) - this->FirstTriangle];
+        if (shape.High.x < low.x || shape.Low.x > high.x || shape.High.y < low.y ||
+          shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
+        {
+          continue; // boxes apart
+        }
+        if (shape.Normal.Dot(normal) < 0.5 ||
+          std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
+        {
+          continue; // another layer or a part turned away: the front checks see to those
+        }
+        const vtkIdType* ids = this->Triangles.data() + 3 * t;
+        const P2 theirs[3] = { to2D(Vec(this->Points.GetPoint(ids[0]))),
+          to2D(Vec(this->Points.GetPoint(ids[1]))), to2D(Vec(this->Points.GetPoint(ids[2]))) };
+        overlaps = !separated(mine, theirs) && !separated(theirs, mine);
+      }
+    });
+  return overlaps;
 }
 
 //------------------------------------------------------------------------------
@@ -1293,8 +1319,7 @@ bool Front::TrySide(int side)
   const double search = LevelSearch[level] * r;
   // Everything a candidate's checks may look at: the points within the
   // search, and what lies within half a size of any candidate triangle.
-  const Vec pad(search + 0.5 * r, search + 0.5 * r, search + 0.5 * r);
-  this->Gather(ideal - pad, ideal + pad, this->NearSides, this->NearPoints, &this->NearTriangles);
+  this->GatherPoints(ideal, search + 0.5 * r, search);
   std::vector<Candidate>& candidates = this->Candidates;
   candidates.clear();
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
