@@ -45,15 +45,31 @@ double SmallestSine(const double* a, const double* b, const double* c)
 }
 
 //------------------------------------------------------------------------------
-// 4 sqrt(3) A / (l1^2 + l2^2 + l3^2), signed by the orientation against `up`.
-double Quality(const double* a, const double* b, const double* c, const double* up)
+// 4 sqrt(3) A / (l1^2 + l2^2 + l3^2), signed by the orientation against `up`;
+// with `facing`, also the cosine between the unit normal and `up` (from the
+// same cross product: a second one for the normal alone cost as much again).
+double Quality(const double* a,
+  const double* b,
+  const double* c,
+  const double* up,
+  double* facing = nullptr)
 {
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   const double w[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
   double n[3];
   vtkMath::Cross(u, v, n);
-  const double area = 0.5 * vtkMath::Norm(n);
+  const double length = vtkMath::Norm(n);
+  if (facing)
+  {
+    double unit[3] = { n[0], n[1], n[2] };
+    for (int k = 0; k < 3 && length != 0.0; ++k)
+    {
+      unit[k] /= length;
+    }
+    *facing = vtkMath::Dot(unit, up);
+  }
+  const double area = 0.5 * length;
   const double sum = vtkMath::Dot(u, u) + vtkMath::Dot(v, v) + vtkMath::Dot(w, w);
   if (!(sum > 0.0))
   {
@@ -161,6 +177,18 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
   // try those edges only (the rest of a pass is most of the swap time).
   const std::size_t count = triangles.size() / 3;
   std::vector<char> changed(count, 1), changedNext(count, 0);
+  // Each triangle's smallest sine, computed when first asked and again after
+  // a swap changes it (an edge asked for both of its triangles').
+  std::vector<double> sine(count, -1.0);
+  auto sineOf = [&](vtkIdType t)
+  {
+    if (sine[t] < 0.0)
+    {
+      const vtkIdType* ids = triangles.data() + 3 * t;
+      sine[t] = SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+    }
+    return sine[t];
+  };
   for (int pass = 0; pass < passes; ++pass)
   {
     vtkIdType done = 0;
@@ -199,7 +227,7 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       const double* xs = points.GetPoint(s);
       // The gain first: most edges of a fresh front mesh have none, and it
       // costs less than the four normals of the shape tests.
-      const double before = std::min(SmallestSine(xp, xq, xr), SmallestSine(xq, xp, xs));
+      const double before = std::min(sineOf(t1), sineOf(t2));
       if (!(SmallestSine(xr, xp, xs) > before + 0.005) ||
         !(SmallestSine(xs, xq, xr) > before + 0.005))
       {
@@ -254,6 +282,7 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       // Their other edges are tried again, later in this pass and in the next.
       changed[t1] = changed[t2] = 1;
       changedNext[t1] = changedNext[t2] = 1;
+      sine[t1] = sine[t2] = -1.0;
       ++done;
     }
     swaps += done;
@@ -390,10 +419,9 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
           const double* a = points.GetPoint(t[0]);
           const double* b = points.GetPoint(t[1]);
           const double* c = points.GetPoint(t[2]);
-          worstAfter = std::min(worstAfter, Quality(a, b, c, movedNormal));
-          double normal[3];
-          Normal(a, b, c, normal);
-          facing = vtkMath::Dot(normal, movedNormal) > 0.5;
+          double cosine = 0.0;
+          worstAfter = std::min(worstAfter, Quality(a, b, c, movedNormal, &cosine));
+          facing = cosine > 0.5;
         }
         if (facing && worstAfter > bestWorst)
         {
