@@ -185,7 +185,8 @@ public:
       lo[c] = this->CellIndex(low[c]) - 1; // a cell of slack for rounding
       hi[c] = this->CellIndex(high[c]) + 1;
     }
-    this->Grid.SetDenseRange(lo, hi, static_cast<std::size_t>(std::min(4.0e6, 4096.0 + 8.0 * triangles)));
+    this->Grid.SetDenseRange(
+      lo, hi, static_cast<std::size_t>(std::min(4.0e6, 4096.0 + 8.0 * triangles)));
   }
   bool Seed();
   void AddSide(vtkIdType a, vtkIdType b, bool initial = false);
@@ -273,7 +274,7 @@ private:
     return static_cast<std::int64_t>(std::floor(coordinate / this->Cell));
   }
   void GatherPoints(const Vec& ideal, double pad, double search);
-  template <typename Visit>
+  template<typename Visit>
   void VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit);
   bool TrySide(int side);
   bool Valid(int a,
@@ -390,7 +391,7 @@ private:
 
     /// Calls visit(cell) for each cell that exists in the box of indices
     /// low..high, in (i, j, k) order.
-    template <typename Visit>
+    template<typename Visit>
     void ForEach(const std::int64_t low[3], const std::int64_t high[3], Visit&& visit)
     {
       if (this->HashCount > 0 || this->Dense.empty())
@@ -450,7 +451,8 @@ private:
     {
       const std::uint64_t mask = (1u << 21) - 1;
       return ((static_cast<std::uint64_t>(i) & mask) << 42) |
-        ((static_cast<std::uint64_t>(j) & mask) << 21) | (static_cast<std::uint64_t>(k) & mask);
+             ((static_cast<std::uint64_t>(j) & mask) << 21) |
+             (static_cast<std::uint64_t>(k) & mask);
     }
     int* DenseSlot(std::int64_t i, std::int64_t j, std::int64_t k)
     {
@@ -582,13 +584,18 @@ public:
     }
     const Vec p(this->Points.GetPoint(a)), q(this->Points.GetPoint(b)), w(this->Points.GetPoint(c));
     Shape& shape = this->Shapes[slot];
-    shape.Low = Vec(std::min({ p.x, q.x, w.x }), std::min({ p.y, q.y, w.y }), std::min({ p.z, q.z, w.z }));
-    shape.High = Vec(std::max({ p.x, q.x, w.x }), std::max({ p.y, q.y, w.y }), std::max({ p.z, q.z, w.z }));
+    shape.Low =
+      Vec(std::min({ p.x, q.x, w.x }), std::min({ p.y, q.y, w.y }), std::min({ p.z, q.z, w.z }));
+    shape.High =
+      Vec(std::max({ p.x, q.x, w.x }), std::max({ p.y, q.y, w.y }), std::max({ p.z, q.z, w.z }));
     shape.Normal = (q - p).Cross(w - p).Unit();
     shape.Centroid = (p + q + w) * (1.0 / 3.0);
-    this->TriangleReach = std::max({ this->TriangleReach, shape.High.x - shape.Centroid.x,
-      shape.High.y - shape.Centroid.y, shape.High.z - shape.Centroid.z,
-      shape.Centroid.x - shape.Low.x, shape.Centroid.y - shape.Low.y,
+    this->TriangleReach = std::max({ this->TriangleReach,
+      shape.High.x - shape.Centroid.x,
+      shape.High.y - shape.Centroid.y,
+      shape.High.z - shape.Centroid.z,
+      shape.Centroid.x - shape.Low.x,
+      shape.Centroid.y - shape.Low.y,
       shape.Centroid.z - shape.Low.z });
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
@@ -671,7 +678,9 @@ void Front::GatherPoints(const Vec& ideal, double pad, double search)
   this->NearLast[1] = this->CellIndex(high.y + margin);
   this->NearLast[2] = this->CellIndex(high.z + margin);
   const double reach = search * (1.0 + 1e-9);
-  this->VisitNear(ideal - Vec(reach, reach, reach), ideal + Vec(reach, reach, reach), 0.0,
+  this->VisitNear(ideal - Vec(reach, reach, reach),
+    ideal + Vec(reach, reach, reach),
+    0.0,
     [&](GridCell& cell)
     {
       for (int id : cell.Points)
@@ -685,7 +694,7 @@ void Front::GatherPoints(const Vec& ideal, double pad, double search)
 }
 
 //------------------------------------------------------------------------------
-template <typename Visit>
+template<typename Visit>
 void Front::VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit)
 {
   if (this->NearAll)
@@ -964,7 +973,9 @@ bool Front::Valid(int a,
       return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
     };
     this->ScratchPoints.clear();
-    this->VisitNear(lo, hi, 0.0,
+    this->VisitNear(lo,
+      hi,
+      0.0,
       [&](GridCell& cell)
       {
         for (int p : cell.Points)
@@ -977,13 +988,15 @@ bool Front::Valid(int a,
       });
     // A side reaches the box only if its midpoint lies within half a side of it.
     this->ScratchSides.clear();
-    this->VisitNear(lo, hi, 0.5 * this->LongestSide * (1.0 + 1e-9),
+    this->VisitNear(lo,
+      hi,
+      0.5 * this->LongestSide * (1.0 + 1e-9),
       [&](GridCell& cell)
       {
         auto& list = cell.Sides;
         // Drop dead sides while passing by.
-        list.erase(std::remove_if(list.begin(), list.end(),
-                     [&](int id) { return !this->Sides[id].Alive; }),
+        list.erase(
+          std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
           list.end());
         for (int id : list)
         {
@@ -991,7 +1004,7 @@ bool Front::Valid(int a,
           const Vec& u = this->Locals[other.A].X;
           const Vec& v = this->Locals[other.B].X;
           if (std::max(u.x, v.x) < lo.x || std::min(u.x, v.x) > hi.x || std::max(u.y, v.y) < lo.y ||
-            std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
+              std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
           {
             continue;
           }
@@ -1157,7 +1170,9 @@ bool Front::OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r)
     return false;
   };
   bool overlaps = false;
-  this->VisitNear(low, high, this->TriangleReach * (1.0 + 1e-9),
+  this->VisitNear(low,
+    high,
+    this->TriangleReach * (1.0 + 1e-9),
     [&](GridCell& cell)
     {
       for (vtkIdType t : cell.Triangles)
@@ -1168,18 +1183,19 @@ bool Front::OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r)
         }
         const Shape& shape = this->Shapes[static_cast<std::size_t>(t) - this->FirstTriangle];
         if (shape.High.x < low.x || shape.Low.x > high.x || shape.High.y < low.y ||
-          shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
+            shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
         {
           continue; // boxes apart
         }
         if (shape.Normal.Dot(normal) < 0.5 ||
-          std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
+            std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
         {
           continue; // another layer or a part turned away: the front checks see to those
         }
         const vtkIdType* ids = this->Triangles.data() + 3 * t;
         const P2 theirs[3] = { to2D(Vec(this->Points.GetPoint(ids[0]))),
-          to2D(Vec(this->Points.GetPoint(ids[1]))), to2D(Vec(this->Points.GetPoint(ids[2]))) };
+          to2D(Vec(this->Points.GetPoint(ids[1]))),
+          to2D(Vec(this->Points.GetPoint(ids[2]))) };
         overlaps = !separated(mine, theirs) && !separated(theirs, mine);
       }
     });
@@ -1857,7 +1873,7 @@ vtkRemeshStatus CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& fron
   for (const auto& side : front)
   {
     if (side[0] != side[1] && boundary.Contains(key(side[0], side[1])) &&
-      !directed.Contains(key(side[0], side[1])))
+        !directed.Contains(key(side[0], side[1])))
     {
       return { false, "its closed front misses part of its boundary" };
     }

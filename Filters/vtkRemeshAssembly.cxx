@@ -285,7 +285,7 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
     const double* a = points.GetPoint(edge[0]);
     const double* b = points.GetPoint(edge[1]);
     const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-      (b[2] - a[2]) * (b[2] - a[2]));
+                                    (b[2] - a[2]) * (b[2] - a[2]));
     inBand += (length >= h / std::sqrt(2.0) && length <= h * std::sqrt(2.0)) ? 1 : 0;
   }
   quality.EdgesInBand =

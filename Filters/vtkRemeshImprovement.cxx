@@ -185,7 +185,8 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
     if (sine[t] < 0.0)
     {
       const vtkIdType* ids = triangles.data() + 3 * t;
-      sine[t] = SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+      sine[t] =
+        SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
     }
     return sine[t];
   };
@@ -229,7 +230,7 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       // costs less than the four normals of the shape tests.
       const double before = std::min(sineOf(t1), sineOf(t2));
       if (!(SmallestSine(xr, xp, xs) > before + 0.005) ||
-        !(SmallestSine(xs, xq, xr) > before + 0.005))
+          !(SmallestSine(xs, xq, xr) > before + 0.005))
       {
         continue; // no gain
       }
