@@ -21,6 +21,7 @@ set(private_classes
   vtkRemeshSurfaceRecovery)
 
 set(private_headers
+  vtkRemeshEdgeSet.h
   vtkRemeshSizingField.h
   vtkRemeshTypes.h
   vtkRemeshVector.h)

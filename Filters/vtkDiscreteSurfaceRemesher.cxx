@@ -47,39 +47,57 @@ void AddValue(vtkFieldData* fieldData, const char* name, double value)
 // V - E + F of a triangulation (3 ids per triangle; unused points do not count).
 long EulerCharacteristic(const std::vector<vtkIdType>& triangles)
 {
-  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
-  edges.reserve(triangles.size());
-  std::vector<vtkIdType> vertices(triangles);
-  for (std::size_t t = 0; t < triangles.size() / 3; ++t)
+  std::vector<char> used;
+  for (vtkIdType id : triangles)
   {
-    for (int k = 0; k < 3; ++k)
+    if (static_cast<std::size_t>(id) >= used.size())
     {
-      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+      used.resize(static_cast<std::size_t>(id) + 1, 0);
     }
+    used[id] = 1;
   }
-  std::sort(edges.begin(), edges.end());
-  std::sort(vertices.begin(), vertices.end());
-  const auto e = std::unique(edges.begin(), edges.end()) - edges.begin();
-  const auto v = std::unique(vertices.begin(), vertices.end()) - vertices.begin();
-  return static_cast<long>(v) - static_cast<long>(e) + static_cast<long>(triangles.size() / 3);
+  const long v = static_cast<long>(std::count(used.begin(), used.end(), 1));
+  const long e = static_cast<long>(vtkRemeshAssembly::Edges(triangles).size());
+  return v - e + static_cast<long>(triangles.size() / 3);
 }
 
-// V - E + F of one patch of the host (its faces, their edges and vertices).
-long PatchEulerCharacteristic(const vtkRemeshHostSurface& host,
-  const vtkRemeshPatches& patches,
-  vtkIdType patch)
+// V - E + F of every patch of the host: of its faces, their edges and their
+// vertices, as EulerCharacteristic() counts the patch's triangles. One pass
+// over the host's edge and vertex tables for all patches (counting each patch
+// on its own list of triangles cost a sort of the host per patch).
+std::vector<long> PatchEulerCharacteristics(const vtkRemeshHostSurface& host,
+  const vtkRemeshPatches& patches)
 {
-  const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
-  const vtkIdType count = patches.PatchFaces.GetRowSize(patch);
-  std::vector<vtkIdType> triangles;
-  triangles.reserve(3 * count);
-  for (vtkIdType i = 0; i < count; ++i)
+  std::vector<long> euler(static_cast<std::size_t>(patches.NumberOfPatches), 0);
+  for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
-    const vtkIdType* corners = host.Triangles.data() + 3 * faces[i];
-    triangles.insert(triangles.end(), corners, corners + 3);
+    euler[patch] = static_cast<long>(patches.PatchFaces.GetRowSize(patch));
   }
-  return EulerCharacteristic(triangles);
+  // An edge or a vertex counts once for each patch among its faces (a
+  // handful of faces: the distinct patches are found by a scan).
+  std::vector<vtkIdType> seen;
+  auto countPatches = [&](const vtkIdType* faces, vtkIdType count, long sign)
+  {
+    seen.clear();
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const vtkIdType patch = patches.FacePatch[faces[i]];
+      if (patch >= 0 && std::find(seen.begin(), seen.end(), patch) == seen.end())
+      {
+        seen.push_back(patch);
+        euler[patch] += sign;
+      }
+    }
+  };
+  for (vtkIdType edge = 0; edge < host.GetNumberOfEdges(); ++edge)
+  {
+    countPatches(host.EdgeFaces.GetRow(edge), host.EdgeFaces.GetRowSize(edge), -1);
+  }
+  for (vtkIdType vertex = 0; vertex < host.GetNumberOfPoints(); ++vertex)
+  {
+    countPatches(host.VertexFaces.GetRow(vertex), host.VertexFaces.GetRowSize(vertex), +1);
+  }
+  return euler;
 }
 
 // The discretised boundary of a patch as directed sides, patch on the left.
@@ -142,7 +160,8 @@ bool HoldsIsolatedCorner(const vtkRemeshHostSurface& host,
   return false;
 }
 
-// One patch (paper §3-5, then a fallback): the advancing front, meshed again
+// One patch (paper §3-5, then a fallback), `euler` its V - E + F on the
+// host: the advancing front, meshed again
 // with a slightly different interior size and first-try angle when it cannot
 // close (4 attempts), then local operations on the patch's host faces. A
 // patch with a pinch corner inside goes the other way round. `warning` says
@@ -153,6 +172,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   const vtkRemeshPatches& patches,
   const vtkRemeshLinePoints& linePoints,
   const vtkRemeshSizingField& size,
+  long euler,
   double minimumAngle,
   vtkRemeshMeshPoints& points,
   std::vector<vtkIdType>& triangles,
@@ -166,7 +186,6 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
   const std::size_t first = triangles.size() / 3;
   const vtkIdType firstPoint = points.GetNumberOfPoints();
-  const long euler = PatchEulerCharacteristic(host, patches, patch);
   auto restart = [&]()
   {
     triangles.resize(3 * first);
@@ -360,6 +379,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshLocalRemesher::Counts localCounts;
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
+  const std::vector<long> patchEuler = PatchEulerCharacteristics(host, patches);
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
     locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch, hostPoints));
@@ -367,8 +387,9 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkRemeshHostLocator& locator = *locators.back();
     locator.WalkAcceptance = 0.5 * h;
     std::string warning;
-    const vtkRemeshStatus result = MeshPatch(locator, host, stages.Features, patches, linePoints,
-      size, this->MinimumAngle, points, triangles, frontCounts, localCounts, patchRetries, warning);
+    const vtkRemeshStatus result =
+      MeshPatch(locator, host, stages.Features, patches, linePoints, size, patchEuler[patch],
+        this->MinimumAngle, points, triangles, frontCounts, localCounts, patchRetries, warning);
     if (!warning.empty())
     {
       vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()

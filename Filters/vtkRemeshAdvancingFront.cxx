@@ -35,6 +35,7 @@
 #include "vtkRemeshAdvancingFront.h"
 
 #include "vtkMath.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshVector.h"
@@ -131,6 +132,8 @@ public:
     , Triangles(triangles)
     , Stats(counts)
     , Options(options)
+    , FirstTriangle(triangles.size() / 3)
+    , FirstNewPoint(points.GetNumberOfPoints())
   {
     // Cells of two sizes: a search box of a few sizes visits a few cells.
     this->Cell = std::max(2.0 * size.LargestSize(), 1e-300);
@@ -142,6 +145,19 @@ public:
     }
   }
 
+  /// The patch's bounding box and about how many triangles it will take:
+  /// the grid is dense over the box when that is not much larger.
+  void SetBounds(const double low[3], const double high[3], double triangles)
+  {
+    std::int64_t lo[3], hi[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = this->CellIndex(low[c]) - 1; // a cell of slack for rounding
+      hi[c] = this->CellIndex(high[c]) + 1;
+    }
+    this->Grid.SetDenseRange(
+      lo, hi, static_cast<std::size_t>(std::min(4.0e6, 4096.0 + 8.0 * triangles)));
+  }
   bool Seed();
   void AddSide(vtkIdType a, vtkIdType b, bool initial = false);
   void MeshEdge(vtkIdType p, vtkIdType q);
@@ -151,10 +167,10 @@ public:
   std::string CloseHoles(std::size_t largest);
   /// Writes the patch's triangles and the live sides (legacy VTK, ASCII).
   void Dump(const std::string& path) const;
-  std::size_t FirstTriangle = 0; ///< where this patch's triangles start
+  std::size_t FirstTriangle; ///< where this patch's triangles start
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
-  std::size_t LiveSides() const { return this->SideLookup.size(); }
+  std::size_t LiveSides() const { return this->LiveCount; }
 
 private:
   struct Side
@@ -163,6 +179,7 @@ private:
     bool Alive;
     int Failures;
     double Priority;
+    int NextOut; // the next live side out of A, or -1
   };
   struct Local
   {
@@ -172,6 +189,7 @@ private:
     vtkIdType Face; // host face on this patch
     int Degree;     // live sides at this point
     bool OnLine;    // a corner or line point (its normal is ambiguous)
+    int FirstOut;   // a live side (this, b), or -1; the others follow by NextOut
   };
   struct Candidate
   {
@@ -179,19 +197,55 @@ private:
     double Distance;
   };
 
-  int LocalOf(vtkIdType global);
+  int LocalOf(vtkIdType global, const vtkRemeshHostPoint* where = nullptr);
+  int FindLocal(vtkIdType global) const
+  {
+    if (global >= this->FirstNewPoint)
+    {
+      const std::size_t slot = static_cast<std::size_t>(global - this->FirstNewPoint);
+      return slot < this->NewLocals.size() ? this->NewLocals[slot] : -1;
+    }
+    auto it = this->BoundaryLocals.find(global);
+    return it != this->BoundaryLocals.end() ? it->second : -1;
+  }
+  /// The live side (a, b), or -1.
+  int FindSide(int a, int b) const
+  {
+    for (int id = this->Locals[a].FirstOut; id >= 0; id = this->Sides[id].NextOut)
+    {
+      if (this->Sides[id].B == b)
+      {
+        return id;
+      }
+    }
+    return -1;
+  }
+  /// The live sides in the order they were made.
+  std::vector<int> LiveSideIds() const
+  {
+    std::vector<int> ids;
+    ids.reserve(this->LiveCount);
+    for (std::size_t id = 0; id < this->Sides.size(); ++id)
+    {
+      if (this->Sides[id].Alive)
+      {
+        ids.push_back(static_cast<int>(id));
+      }
+    }
+    return ids;
+  }
   bool IsLinePoint(vtkIdType global) const
   {
     return this->Points.Kind[global] != vtkRemeshPointKind::Interior;
   }
   int NewPoint(const vtkRemeshHostPoint& where);
-  std::uint64_t CellKey(const Vec& x) const;
-  std::uint64_t CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const;
-  void Gather(const Vec& low,
-    const Vec& high,
-    std::vector<int>& sides,
-    std::vector<int>& points,
-    std::vector<vtkIdType>* triangles = nullptr);
+  std::int64_t CellIndex(double coordinate) const
+  {
+    return static_cast<std::int64_t>(std::floor(coordinate / this->Cell));
+  }
+  void GatherPoints(const Vec& ideal, double pad, double search);
+  template<typename Visit>
+  void VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit);
   bool TrySide(int side);
   bool Valid(int a,
     int b,
@@ -225,47 +279,75 @@ private:
   double LongestSide = 0.0;   ///< of all sides ever filed (sides are filed by midpoint)
 
   std::vector<Local> Locals;
-  std::unordered_map<vtkIdType, int> GlobalToLocal;
+  // Global -> local point: the points this front makes are numbered on from
+  // FirstNewPoint, so a vector finds them; the boundary points, a few per
+  // patch, go through a map. (Looked up twice per side the front touches.)
+  vtkIdType FirstNewPoint;
+  std::vector<int> NewLocals;
+  std::unordered_map<vtkIdType, int> BoundaryLocals;
+  // Live sides are listed per point (FirstOut, NextOut): a point has one or
+  // two of them, so finding (a, b) is a short walk instead of a hash lookup.
   std::vector<Side> Sides;
-  std::unordered_map<std::uint64_t, int> SideLookup; // live sides by (a, b)
+  std::size_t LiveCount = 0;
   struct GridCell
   {
     std::vector<int> Sides;           // by midpoint
     std::vector<int> Points;          // by position
     std::vector<vtkIdType> Triangles; // by centroid (this patch's triangles)
   };
-  /// Cells by key, open addressing with linear probing (the grid is looked
-  /// up dozens of times per side: a node-based map costs a cache miss each).
+  /// Cells by index (i, j, k). Inside the patch's bounding box, when that
+  /// holds few enough cells, a dense array finds them: a gather visits a box
+  /// of about a hundred cells per side, most of them empty, and a hash probe
+  /// per cell was a fifth of the front. Elsewhere (or for a box too large),
+  /// open addressing with linear probing on a packed key.
   class CellTable
   {
   public:
     std::vector<GridCell> Cells;
-    GridCell& operator[](std::uint64_t key)
+    /// Dense cells for indices low..high (inclusive) if there are at most `limit`.
+    void SetDenseRange(const std::int64_t low[3], const std::int64_t high[3], std::size_t limit)
     {
-      if (2 * (this->Cells.size() + 1) > this->Keys.size())
+      double cells = 1.0;
+      for (int c = 0; c < 3; ++c)
       {
-        this->Grow();
+        cells *= static_cast<double>(high[c] - low[c] + 1);
       }
-      std::size_t slot = this->Slot(key);
-      while (this->Index[slot] >= 0)
+      if (!(cells <= static_cast<double>(limit)) || !this->Cells.empty())
       {
-        if (this->Keys[slot] == key)
-        {
-          return this->Cells[this->Index[slot]];
-        }
-        slot = (slot + 1) & (this->Keys.size() - 1);
+        return;
       }
-      this->Keys[slot] = key;
-      this->Index[slot] = static_cast<int>(this->Cells.size());
-      this->Cells.emplace_back();
-      return this->Cells.back();
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Low[c] = low[c];
+        this->Size[c] = high[c] - low[c] + 1;
+      }
+      this->Dense.assign(static_cast<std::size_t>(cells), -1);
     }
-    GridCell* Find(std::uint64_t key)
+    GridCell& At(std::int64_t i, std::int64_t j, std::int64_t k)
     {
-      if (this->Keys.empty())
+      int* index = this->DenseSlot(i, j, k);
+      if (!index)
+      {
+        index = &this->HashSlot(Key(i, j, k));
+      }
+      if (*index < 0)
+      {
+        *index = static_cast<int>(this->Cells.size());
+        this->Cells.emplace_back();
+      }
+      return this->Cells[*index];
+    }
+    GridCell* Find(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      if (const int* index = this->DenseSlot(i, j, k))
+      {
+        return *index >= 0 ? &this->Cells[*index] : nullptr;
+      }
+      if (this->HashCount == 0)
       {
         return nullptr;
       }
+      const std::uint64_t key = Key(i, j, k);
       for (std::size_t slot = this->Slot(key); this->Index[slot] >= 0;
            slot = (slot + 1) & (this->Keys.size() - 1))
       {
@@ -277,10 +359,104 @@ private:
       return nullptr;
     }
 
+    /// Calls visit(cell) for each cell that exists in the box of indices
+    /// low..high, in (i, j, k) order.
+    template<typename Visit>
+    void ForEach(const std::int64_t low[3], const std::int64_t high[3], Visit&& visit)
+    {
+      if (this->HashCount > 0 || this->Dense.empty())
+      {
+        for (std::int64_t i = low[0]; i <= high[0]; ++i)
+        {
+          for (std::int64_t j = low[1]; j <= high[1]; ++j)
+          {
+            for (std::int64_t k = low[2]; k <= high[2]; ++k)
+            {
+              if (GridCell* cell = this->Find(i, j, k))
+              {
+                visit(*cell);
+              }
+            }
+          }
+        }
+        return;
+      }
+      // Every cell is in the dense part: the box clipped to it, row by row.
+      std::int64_t lo[3], hi[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::max(low[c], this->Low[c]) - this->Low[c];
+        hi[c] = std::min(high[c], this->Low[c] + this->Size[c] - 1) - this->Low[c];
+        if (lo[c] > hi[c])
+        {
+          return;
+        }
+      }
+      for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      {
+        for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        {
+          const int* row =
+            this->Dense.data() + static_cast<std::size_t>((i * this->Size[1] + j) * this->Size[2]);
+          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+          {
+            if (row[k] >= 0)
+            {
+              visit(this->Cells[row[k]]);
+            }
+          }
+        }
+      }
+    }
+
   private:
+    std::vector<int> Dense; // into Cells, -1 for an empty cell
+    std::int64_t Low[3] = { 0, 0, 0 };
+    std::int64_t Size[3] = { 0, 0, 0 };
     std::vector<std::uint64_t> Keys;
     std::vector<int> Index; // into Cells, -1 for an empty slot
+    std::size_t HashCount = 0;
     int Shift = 64;
+    static std::uint64_t Key(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      const std::uint64_t mask = (1u << 21) - 1;
+      return ((static_cast<std::uint64_t>(i) & mask) << 42) |
+             ((static_cast<std::uint64_t>(j) & mask) << 21) |
+             (static_cast<std::uint64_t>(k) & mask);
+    }
+    int* DenseSlot(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+      i -= this->Low[0];
+      j -= this->Low[1];
+      k -= this->Low[2];
+      if (i < 0 || j < 0 || k < 0 || i >= this->Size[0] || j >= this->Size[1] || k >= this->Size[2])
+      {
+        return nullptr;
+      }
+      return &this->Dense[static_cast<std::size_t>((i * this->Size[1] + j) * this->Size[2] + k)];
+    }
+    /// The slot of `key` in the hash part, made (holding -1) if it is new.
+    int& HashSlot(std::uint64_t key)
+    {
+      if (2 * (this->HashCount + 1) > this->Keys.size())
+      {
+        this->Grow();
+      }
+      std::size_t slot = this->Slot(key);
+      while (this->Index[slot] >= 0)
+      {
+        if (this->Keys[slot] == key)
+        {
+          return this->Index[slot];
+        }
+        slot = (slot + 1) & (this->Keys.size() - 1);
+      }
+      // Index[slot] stays -1 until the caller stores the new cell there; it
+      // does so before the next call.
+      this->Keys[slot] = key;
+      ++this->HashCount;
+      return this->Index[slot];
+    }
     std::size_t Slot(std::uint64_t key) const
     {
       return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> this->Shift);
@@ -313,18 +489,31 @@ private:
     }
   };
   CellTable Grid;
+  GridCell& CellAt(const Vec& x)
+  {
+    return this->Grid.At(this->CellIndex(x.x), this->CellIndex(x.y), this->CellIndex(x.z));
+  }
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
   std::vector<int> ScratchSides, ScratchPoints;
+  std::vector<Candidate> Candidates;
   // Front items and triangles around the side being tried (one gather per
   // side; each candidate picks from these what is near its triangle).
-  std::vector<int> NearSides, NearPoints;
-  std::vector<vtkIdType> NearTriangles;
+  std::vector<int> NearPoints;
+  // The cells around the side being tried (or all of them): its candidate
+  // triangles are checked against what lies there, each asking the grid for
+  // its own smaller box (a flat list of everything near the side made each
+  // candidate scan several times more items than its box holds).
+  bool NearAll = false;
+  std::int64_t NearFirst[3], NearLast[3];
+  /// Largest distance, along an axis, from a triangle's centroid (its grid
+  /// position) to a corner: how far to look for triangles that reach a box.
+  double TriangleReach = 0.0;
   /// Directed edges of this patch's triangles: a new triangle may not repeat
   /// one (that would stack two triangles on one side of an edge).
-  std::unordered_set<std::uint64_t> UsedEdges;
+  vtkRemeshEdgeSet UsedEdges;
   /// Undirected edges of the patch's lines (its initial sides).
-  std::unordered_set<std::uint64_t> LineEdges;
+  vtkRemeshEdgeSet LineEdges;
 
 public:
   static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
@@ -335,18 +524,49 @@ public:
   {
     this->FileTriangle(static_cast<vtkIdType>(this->Triangles.size() / 3), a, b, c);
     this->Triangles.insert(this->Triangles.end(), { a, b, c });
-    this->UsedEdges.insert(EdgeKey(a, b));
-    this->UsedEdges.insert(EdgeKey(b, c));
-    this->UsedEdges.insert(EdgeKey(c, a));
+    this->UsedEdges.Insert(EdgeKey(a, b));
+    this->UsedEdges.Insert(EdgeKey(b, c));
+    this->UsedEdges.Insert(EdgeKey(c, a));
     ++this->Stats.Triangles;
   }
-  bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.count(EdgeKey(a, b)) > 0; }
+  bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.Contains(EdgeKey(a, b)); }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
-    const Vec x = (Vec(this->Points.GetPoint(a)) + Vec(this->Points.GetPoint(b)) +
-                    Vec(this->Points.GetPoint(c))) *
-                  (1.0 / 3.0);
-    this->Grid[this->CellKey(x)].Triangles.push_back(t);
+    this->SetShape(t, a, b, c);
+    this->CellAt(this->Shapes[t - this->FirstTriangle].Centroid).Triangles.push_back(t);
+  }
+  /// What OverlapsMesh() asks of a triangle made here before it looks at its
+  /// points, kept per triangle (points do not move during the front): it was
+  /// recomputed for every near triangle of every candidate.
+  struct Shape
+  {
+    Vec Low, High; // bounding box
+    Vec Normal;    // unit
+    Vec Centroid;
+  };
+  std::vector<Shape> Shapes; ///< per triangle of this patch, from FirstTriangle
+  void SetShape(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    const std::size_t slot = static_cast<std::size_t>(t) - this->FirstTriangle;
+    if (slot >= this->Shapes.size())
+    {
+      this->Shapes.resize(slot + 1);
+    }
+    const Vec p(this->Points.GetPoint(a)), q(this->Points.GetPoint(b)), w(this->Points.GetPoint(c));
+    Shape& shape = this->Shapes[slot];
+    shape.Low =
+      Vec(std::min({ p.x, q.x, w.x }), std::min({ p.y, q.y, w.y }), std::min({ p.z, q.z, w.z }));
+    shape.High =
+      Vec(std::max({ p.x, q.x, w.x }), std::max({ p.y, q.y, w.y }), std::max({ p.z, q.z, w.z }));
+    shape.Normal = (q - p).Cross(w - p).Unit();
+    shape.Centroid = (p + q + w) * (1.0 / 3.0);
+    this->TriangleReach = std::max({ this->TriangleReach,
+      shape.High.x - shape.Centroid.x,
+      shape.High.y - shape.Centroid.y,
+      shape.High.z - shape.Centroid.z,
+      shape.Centroid.x - shape.Low.x,
+      shape.Centroid.y - shape.Low.y,
+      shape.Centroid.z - shape.Low.z });
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
   bool InsertNeedle(int p, int q);
@@ -389,129 +609,116 @@ void Front::Dump(const std::string& path) const
     out << "3 " << this->Triangles[3 * t] << " " << this->Triangles[3 * t + 1] << " "
         << this->Triangles[3 * t + 2] << "\n";
   }
-  out << "LINES " << this->SideLookup.size() << " " << 3 * this->SideLookup.size() << "\n";
-  for (const auto& entry : this->SideLookup)
+  out << "LINES " << this->LiveCount << " " << 3 * this->LiveCount << "\n";
+  for (int id : this->LiveSideIds())
   {
-    out << "2 " << this->Locals[this->Sides[entry.second].A].Global << " "
-        << this->Locals[this->Sides[entry.second].B].Global << "\n";
+    out << "2 " << this->Locals[this->Sides[id].A].Global << " "
+        << this->Locals[this->Sides[id].B].Global << "\n";
   }
 }
 
 //------------------------------------------------------------------------------
-std::uint64_t Front::CellKey(std::int64_t i, std::int64_t j, std::int64_t k) const
+void Front::GatherPoints(const Vec& ideal, double pad, double search)
 {
-  const std::uint64_t mask = (1u << 21) - 1;
-  return ((static_cast<std::uint64_t>(i) & mask) << 42) |
-         ((static_cast<std::uint64_t>(j) & mask) << 21) | (static_cast<std::uint64_t>(k) & mask);
-}
-
-//------------------------------------------------------------------------------
-std::uint64_t Front::CellKey(const Vec& x) const
-{
-  return this->CellKey(static_cast<std::int64_t>(std::floor(x.x / this->Cell)),
-    static_cast<std::int64_t>(std::floor(x.y / this->Cell)),
-    static_cast<std::int64_t>(std::floor(x.z / this->Cell)));
-}
-
-//------------------------------------------------------------------------------
-void Front::Gather(const Vec& low,
-  const Vec& high,
-  std::vector<int>& sides,
-  std::vector<int>& points,
-  std::vector<vtkIdType>* triangles)
-{
-  sides.clear();
-  points.clear();
-  if (triangles)
-  {
-    triangles->clear();
-  }
-  // Sides are filed by midpoint, triangles by centroid: widen by the longest side.
-  const double margin = (triangles ? 1.0 : 0.5) * this->LongestSide;
+  // Everything a candidate's checks may look at lies within `pad` of the
+  // ideal point, widened by the longest side (sides are filed by midpoint,
+  // triangles by centroid): those cells are noted for VisitNear(). The
+  // candidates themselves are the live points within `search`.
+  this->NearPoints.clear();
+  const Vec low = ideal - Vec(pad, pad, pad), high = ideal + Vec(pad, pad, pad);
+  const double margin = this->LongestSide;
   const double span = std::max({ high.x - low.x, high.y - low.y, high.z - low.z }) + 2 * margin;
-  if (!(span < 24.0 * this->Cell))
+  this->NearAll = !(span < 24.0 * this->Cell);
+  if (this->NearAll)
   {
     // A box of more cells than the grid holds: visit what there is.
-    for (auto& cell : this->Grid.Cells)
-    {
-      for (int id : cell.Sides)
-      {
-        if (this->Sides[id].Alive)
-        {
-          sides.push_back(id);
-        }
-      }
-    }
     for (std::size_t id = 0; id < this->Locals.size(); ++id)
     {
       if (this->Locals[id].Degree > 0)
       {
-        points.push_back(static_cast<int>(id));
+        this->NearPoints.push_back(static_cast<int>(id));
       }
-    }
-    for (std::size_t t = this->FirstTriangle; triangles && t < this->Triangles.size() / 3; ++t)
-    {
-      triangles->push_back(static_cast<vtkIdType>(t));
     }
     return;
   }
-  const std::int64_t i0 = static_cast<std::int64_t>(std::floor((low.x - margin) / this->Cell));
-  const std::int64_t i1 = static_cast<std::int64_t>(std::floor((high.x + margin) / this->Cell));
-  const std::int64_t j0 = static_cast<std::int64_t>(std::floor((low.y - margin) / this->Cell));
-  const std::int64_t j1 = static_cast<std::int64_t>(std::floor((high.y + margin) / this->Cell));
-  const std::int64_t k0 = static_cast<std::int64_t>(std::floor((low.z - margin) / this->Cell));
-  const std::int64_t k1 = static_cast<std::int64_t>(std::floor((high.z + margin) / this->Cell));
-  for (std::int64_t i = i0; i <= i1; ++i)
-  {
-    for (std::int64_t j = j0; j <= j1; ++j)
+  this->NearFirst[0] = this->CellIndex(low.x - margin);
+  this->NearFirst[1] = this->CellIndex(low.y - margin);
+  this->NearFirst[2] = this->CellIndex(low.z - margin);
+  this->NearLast[0] = this->CellIndex(high.x + margin);
+  this->NearLast[1] = this->CellIndex(high.y + margin);
+  this->NearLast[2] = this->CellIndex(high.z + margin);
+  const double reach = search * (1.0 + 1e-9);
+  this->VisitNear(ideal - Vec(reach, reach, reach),
+    ideal + Vec(reach, reach, reach),
+    0.0,
+    [&](GridCell& cell)
     {
-      for (std::int64_t k = k0; k <= k1; ++k)
+      for (int id : cell.Points)
       {
-        GridCell* cell = this->Grid.Find(this->CellKey(i, j, k));
-        if (!cell)
+        if (this->Locals[id].Degree > 0)
         {
-          continue;
-        }
-        auto& list = cell->Sides;
-        // Drop dead sides while passing by.
-        list.erase(
-          std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
-          list.end());
-        sides.insert(sides.end(), list.begin(), list.end());
-        for (int id : cell->Points)
-        {
-          if (this->Locals[id].Degree > 0)
-          {
-            points.push_back(id);
-          }
-        }
-        if (triangles)
-        {
-          triangles->insert(triangles->end(), cell->Triangles.begin(), cell->Triangles.end());
+          this->NearPoints.push_back(id);
         }
       }
+    });
+}
+
+//------------------------------------------------------------------------------
+template<typename Visit>
+void Front::VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit)
+{
+  if (this->NearAll)
+  {
+    for (auto& cell : this->Grid.Cells)
+    {
+      visit(cell);
     }
+    return;
+  }
+  const std::int64_t first[3] = { std::max(this->CellIndex(low.x - margin), this->NearFirst[0]),
+    std::max(this->CellIndex(low.y - margin), this->NearFirst[1]),
+    std::max(this->CellIndex(low.z - margin), this->NearFirst[2]) };
+  const std::int64_t last[3] = { std::min(this->CellIndex(high.x + margin), this->NearLast[0]),
+    std::min(this->CellIndex(high.y + margin), this->NearLast[1]),
+    std::min(this->CellIndex(high.z + margin), this->NearLast[2]) };
+  if (first[0] <= last[0] && first[1] <= last[1] && first[2] <= last[2])
+  {
+    this->Grid.ForEach(first, last, visit);
   }
 }
 
 //------------------------------------------------------------------------------
-int Front::LocalOf(vtkIdType global)
+int Front::LocalOf(vtkIdType global, const vtkRemeshHostPoint* where)
 {
-  auto it = this->GlobalToLocal.find(global);
-  if (it != this->GlobalToLocal.end())
+  const int known = this->FindLocal(global);
+  if (known >= 0)
   {
-    return it->second;
+    return known;
   }
-  // A boundary point: its host face and normal on this patch's side.
+  // A boundary point: its host face and normal on this patch's side. A new
+  // point comes with its projection onto the patch (no second one).
   const Vec x(this->Points.GetPoint(global));
-  const vtkRemeshHostPoint where = this->Locator.Project(&x.x, this->Points.HostFace[global]);
+  const vtkRemeshHostPoint host =
+    where ? *where : this->Locator.Project(&x.x, this->Points.HostFace[global]);
   Vec normal;
-  this->Locator.Normal(where.Face, where.Bary, &normal.x);
-  Local local{ global, x, normal, where.Face, 0, this->IsLinePoint(global) };
+  this->Locator.Normal(host.Face, host.Bary, &normal.x);
+  Local local{ global, x, normal, host.Face, 0, this->IsLinePoint(global), -1 };
   const int id = static_cast<int>(this->Locals.size());
   this->Locals.push_back(local);
-  this->GlobalToLocal[global] = id;
-  this->Grid[this->CellKey(x)].Points.push_back(id);
+  if (global >= this->FirstNewPoint)
+  {
+    const std::size_t slot = static_cast<std::size_t>(global - this->FirstNewPoint);
+    if (slot >= this->NewLocals.size())
+    {
+      this->NewLocals.resize(slot + 1, -1);
+    }
+    this->NewLocals[slot] = id;
+  }
+  else
+  {
+    this->BoundaryLocals[global] = id;
+  }
+  this->CellAt(x).Points.push_back(id);
   return id;
 }
 
@@ -521,7 +728,7 @@ int Front::NewPoint(const vtkRemeshHostPoint& where)
   const vtkIdType global = this->Points.Add(
     where.X, where.Face, where.Bary, vtkRemeshPointKind::Interior, this->Options.Patch);
   ++this->Stats.NewPoints;
-  return this->LocalOf(global);
+  return this->LocalOf(global, &where);
 }
 
 //------------------------------------------------------------------------------
@@ -541,20 +748,21 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
   }
   if (initial)
   {
-    this->LineEdges.insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
+    this->LineEdges.Insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
   }
-  if (this->SideLookup.count(this->Key(a, b)))
+  if (this->FindSide(a, b) >= 0)
   {
     return; // the same side twice: keep one
   }
   const double length = (this->Locals[b].X - this->Locals[a].X).Norm();
   const int id = static_cast<int>(this->Sides.size());
-  this->Sides.push_back({ a, b, true, 0, length });
-  this->SideLookup[this->Key(a, b)] = id;
+  this->Sides.push_back({ a, b, true, 0, length, this->Locals[a].FirstOut });
+  this->Locals[a].FirstOut = id;
+  ++this->LiveCount;
   ++this->Locals[a].Degree;
   ++this->Locals[b].Degree;
   this->LongestSide = std::max(this->LongestSide, length);
-  this->Grid[this->CellKey((this->Locals[a].X + this->Locals[b].X) * 0.5)].Sides.push_back(id);
+  this->CellAt((this->Locals[a].X + this->Locals[b].X) * 0.5).Sides.push_back(id);
   this->Push(id);
 }
 
@@ -564,10 +772,10 @@ void Front::MeshEdge(vtkIdType p, vtkIdType q)
   // A new triangle has the edge p -> q with itself on the left: a live side
   // (p, q) is filled; otherwise the region across the edge is unmeshed and the
   // edge becomes the side (q, p).
-  auto live = this->SideLookup.find(this->Key(this->LocalOf(p), this->LocalOf(q)));
-  if (live != this->SideLookup.end())
+  const int live = this->FindSide(this->LocalOf(p), this->LocalOf(q));
+  if (live >= 0)
   {
-    this->KillSide(live->second);
+    this->KillSide(live);
   }
   else
   {
@@ -581,11 +789,10 @@ void Front::UnmeshEdge(vtkIdType p, vtkIdType q)
   // A removed triangle had the edge p -> q with itself on the left: its region
   // merges with an unmeshed region across the edge (a live side (q, p)),
   // except across a line, which always separates.
-  auto across = this->SideLookup.find(this->Key(this->LocalOf(q), this->LocalOf(p)));
-  if (across != this->SideLookup.end() &&
-      !this->LineEdges.count(EdgeKey(std::min(p, q), std::max(p, q))))
+  const int across = this->FindSide(this->LocalOf(q), this->LocalOf(p));
+  if (across >= 0 && !this->LineEdges.Contains(EdgeKey(std::min(p, q), std::max(p, q))))
   {
-    this->KillSide(across->second);
+    this->KillSide(across);
   }
   else
   {
@@ -602,7 +809,16 @@ void Front::KillSide(int side)
     return;
   }
   s.Alive = false;
-  this->SideLookup.erase(this->Key(s.A, s.B));
+  // Unlink it from the live sides out of A.
+  for (int* link = &this->Locals[s.A].FirstOut; *link >= 0; link = &this->Sides[*link].NextOut)
+  {
+    if (*link == side)
+    {
+      *link = s.NextOut;
+      break;
+    }
+  }
+  --this->LiveCount;
   --this->Locals[s.A].Degree;
   --this->Locals[s.B].Degree;
 }
@@ -727,30 +943,44 @@ bool Front::Valid(int a,
       return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
     };
     this->ScratchPoints.clear();
-    for (int p : this->NearPoints)
-    {
-      if (this->Locals[p].Degree > 0 && inBox(this->Locals[p].X))
+    this->VisitNear(lo,
+      hi,
+      0.0,
+      [&](GridCell& cell)
       {
-        this->ScratchPoints.push_back(p);
-      }
-    }
+        for (int p : cell.Points)
+        {
+          if (this->Locals[p].Degree > 0 && inBox(this->Locals[p].X))
+          {
+            this->ScratchPoints.push_back(p);
+          }
+        }
+      });
+    // A side reaches the box only if its midpoint lies within half a side of it.
     this->ScratchSides.clear();
-    for (int id : this->NearSides)
-    {
-      const Side& other = this->Sides[id];
-      if (!other.Alive)
+    this->VisitNear(lo,
+      hi,
+      0.5 * this->LongestSide * (1.0 + 1e-9),
+      [&](GridCell& cell)
       {
-        continue;
-      }
-      const Vec& u = this->Locals[other.A].X;
-      const Vec& v = this->Locals[other.B].X;
-      if (std::max(u.x, v.x) < lo.x || std::min(u.x, v.x) > hi.x || std::max(u.y, v.y) < lo.y ||
-          std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
-      {
-        continue;
-      }
-      this->ScratchSides.push_back(id);
-    }
+        auto& list = cell.Sides;
+        // Drop dead sides while passing by.
+        list.erase(
+          std::remove_if(list.begin(), list.end(), [&](int id) { return !this->Sides[id].Alive; }),
+          list.end());
+        for (int id : list)
+        {
+          const Side& other = this->Sides[id];
+          const Vec& u = this->Locals[other.A].X;
+          const Vec& v = this->Locals[other.B].X;
+          if (std::max(u.x, v.x) < lo.x || std::min(u.x, v.x) > hi.x || std::max(u.y, v.y) < lo.y ||
+              std::min(u.y, v.y) > hi.y || std::max(u.z, v.z) < lo.z || std::min(u.z, v.z) > hi.z)
+          {
+            continue;
+          }
+          this->ScratchSides.push_back(id);
+        }
+      });
   }
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
   auto visible = [&](int p)
@@ -909,31 +1139,37 @@ bool Front::OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r)
     }
     return false;
   };
-  for (vtkIdType t : this->NearTriangles)
-  {
-    const vtkIdType* ids = this->Triangles.data() + 3 * t;
-    const Vec p(this->Points.GetPoint(ids[0]));
-    const Vec q(this->Points.GetPoint(ids[1]));
-    const Vec w(this->Points.GetPoint(ids[2]));
-    if (std::max({ p.x, q.x, w.x }) < low.x || std::min({ p.x, q.x, w.x }) > high.x ||
-        std::max({ p.y, q.y, w.y }) < low.y || std::min({ p.y, q.y, w.y }) > high.y ||
-        std::max({ p.z, q.z, w.z }) < low.z || std::min({ p.z, q.z, w.z }) > high.z)
+  bool overlaps = false;
+  this->VisitNear(low,
+    high,
+    this->TriangleReach * (1.0 + 1e-9),
+    [&](GridCell& cell)
     {
-      continue; // boxes apart
-    }
-    const Vec other = (q - p).Cross(w - p).Unit();
-    if (other.Dot(normal) < 0.5 ||
-        std::fabs(((p + q + w) * (1.0 / 3.0) - ax).Dot(normal)) > 0.5 * r)
-    {
-      continue; // another layer or a part turned away: the front checks see to those
-    }
-    const P2 theirs[3] = { to2D(p), to2D(q), to2D(w) };
-    if (!separated(mine, theirs) && !separated(theirs, mine))
-    {
-      return true;
-    }
-  }
-  return false;
+      for (vtkIdType t : cell.Triangles)
+      {
+        if (overlaps)
+        {
+          return;
+        }
+        const Shape& shape = this->Shapes[static_cast<std::size_t>(t) - this->FirstTriangle];
+        if (shape.High.x < low.x || shape.Low.x > high.x || shape.High.y < low.y ||
+            shape.Low.y > high.y || shape.High.z < low.z || shape.Low.z > high.z)
+        {
+          continue; // boxes apart
+        }
+        if (shape.Normal.Dot(normal) < 0.5 ||
+            std::fabs((shape.Centroid - ax).Dot(normal)) > 0.5 * r)
+        {
+          continue; // another layer or a part turned away: the front checks see to those
+        }
+        const vtkIdType* ids = this->Triangles.data() + 3 * t;
+        const P2 theirs[3] = { to2D(Vec(this->Points.GetPoint(ids[0]))),
+          to2D(Vec(this->Points.GetPoint(ids[1]))),
+          to2D(Vec(this->Points.GetPoint(ids[2]))) };
+        overlaps = !separated(mine, theirs) && !separated(theirs, mine);
+      }
+    });
+  return overlaps;
 }
 
 //------------------------------------------------------------------------------
@@ -1000,9 +1236,10 @@ bool Front::InsertNeedle(int p, int q)
   ids[0] = a;
   ids[1] = x;
   ids[2] = b;
+  this->SetShape(static_cast<vtkIdType>(best), a, x, b); // it stays filed where it was
   for (const std::uint64_t e : { EdgeKey(x, b), EdgeKey(b, a) })
   {
-    this->UsedEdges.insert(e);
+    this->UsedEdges.Insert(e);
   }
   this->AddTriangle(x, y, b);
   this->AddTriangle(y, a, b);
@@ -1068,9 +1305,9 @@ bool Front::TrySide(int side)
   const double search = LevelSearch[level] * r;
   // Everything a candidate's checks may look at: the points within the
   // search, and what lies within half a size of any candidate triangle.
-  const Vec pad(search + 0.5 * r, search + 0.5 * r, search + 0.5 * r);
-  this->Gather(ideal - pad, ideal + pad, this->NearSides, this->NearPoints, &this->NearTriangles);
-  std::vector<Candidate> candidates;
+  this->GatherPoints(ideal, search + 0.5 * r, search);
+  std::vector<Candidate>& candidates = this->Candidates;
+  candidates.clear();
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
   for (int p : this->NearPoints)
   {
@@ -1182,10 +1419,10 @@ bool Front::Reopen(double radius)
   // the stuck sides start again from the first level.
   std::vector<char> near(this->Locals.size(), 0);
   std::vector<int> stuck;
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    stuck.push_back(this->Sides[entry.second].A);
-    stuck.push_back(this->Sides[entry.second].B);
+    stuck.push_back(this->Sides[id].A);
+    stuck.push_back(this->Sides[id].B);
   }
   if (stuck.empty())
   {
@@ -1204,7 +1441,7 @@ bool Front::Reopen(double radius)
       {
         for (std::int64_t k = ck - reach; k <= ck + reach; ++k)
         {
-          GridCell* cell = this->Grid.Find(this->CellKey(i, j, k));
+          GridCell* cell = this->Grid.Find(i, j, k);
           if (!cell)
           {
             continue;
@@ -1225,8 +1462,8 @@ bool Front::Reopen(double radius)
     bool remove = false;
     for (int k = 0; k < 3 && !remove; ++k)
     {
-      auto it = this->GlobalToLocal.find(ids[k]);
-      remove = it != this->GlobalToLocal.end() && near[it->second];
+      const int local = this->FindLocal(ids[k]);
+      remove = local >= 0 && near[local];
     }
     if (remove)
     {
@@ -1254,7 +1491,7 @@ bool Front::Reopen(double radius)
   {
     for (int k = 0; k < 3; ++k)
     {
-      this->UsedEdges.erase(EdgeKey(t[k], t[(k + 1) % 3]));
+      this->UsedEdges.Erase(EdgeKey(t[k], t[(k + 1) % 3]));
     }
   }
   for (const auto& t : removed)
@@ -1263,12 +1500,12 @@ bool Front::Reopen(double radius)
     this->UnmeshEdge(t[1], t[2]);
     this->UnmeshEdge(t[2], t[0]);
   }
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    Side& side = this->Sides[entry.second];
+    Side& side = this->Sides[id];
     side.Failures = 0;
     side.Priority = (this->Locals[side.B].X - this->Locals[side.A].X).Norm();
-    this->Push(entry.second);
+    this->Push(id);
   }
   return !removed.empty();
 }
@@ -1280,16 +1517,11 @@ std::string Front::CloseHoles(std::size_t largest)
   // Chain the live sides into loops (each point has one outgoing side when
   // the front is clean; otherwise take the first).
   std::unordered_map<int, std::vector<int>> outgoing;
-  for (const auto& entry : this->SideLookup)
+  const std::vector<int> order = this->LiveSideIds();
+  for (int id : order)
   {
-    outgoing[this->Sides[entry.second].A].push_back(entry.second);
+    outgoing[this->Sides[id].A].push_back(id);
   }
-  std::vector<int> order;
-  for (const auto& entry : this->SideLookup)
-  {
-    order.push_back(entry.second);
-  }
-  std::sort(order.begin(), order.end());
   std::vector<char> used(this->Sides.size(), 0);
   vtkIdType open = 0;
   for (int start : order)
@@ -1348,7 +1580,7 @@ std::string Front::CloseHoles(std::size_t largest)
       side = chosen;
     }
     if (closed && loop.size() == 2 &&
-        !this->LineEdges.count(
+        !this->LineEdges.Contains(
           EdgeKey(std::min(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global),
             std::max(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global))))
     {
@@ -1508,7 +1740,7 @@ std::string Front::CloseHoles(std::size_t largest)
         for (int k = 0; k < 3 && clean; ++k)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-          clean = edges.insert(key).second && !this->UsedEdges.count(key);
+          clean = edges.insert(key).second && !this->UsedEdges.Contains(key);
         }
       }
     }
@@ -1532,7 +1764,7 @@ std::string Front::CloseHoles(std::size_t largest)
   // Clipping one loop may have meshed along the sides of another (two loops
   // that touched, both sides of a line edge): those are closed now.
   this->DropStaleSides();
-  open = static_cast<vtkIdType>(this->SideLookup.size());
+  open = static_cast<vtkIdType>(this->LiveCount);
   return open > 0 ? std::to_string(open) + " front side(s) could not be closed" : std::string();
 }
 
@@ -1542,12 +1774,12 @@ void Front::DropStaleSides()
   // A live side (a, b) says the region on the left of a -> b is unmeshed; if
   // a triangle already runs along a -> b, the side is stale.
   std::vector<int> stale;
-  for (const auto& entry : this->SideLookup)
+  for (int id : this->LiveSideIds())
   {
-    const Side& side = this->Sides[entry.second];
+    const Side& side = this->Sides[id];
     if (this->Used(this->Locals[side.A].Global, this->Locals[side.B].Global))
     {
-      stale.push_back(entry.second);
+      stale.push_back(id);
     }
   }
   for (int side : stale)
@@ -1568,52 +1800,61 @@ vtkRemeshStatus vtkRemeshAdvancingFront::CheckPatchMesh(const std::vector<std::a
   std::size_t first,
   long expected)
 {
-  std::unordered_map<std::uint64_t, int> directed;
-  std::unordered_set<vtkIdType> vertices;
+  // Flat sets (vtkRemeshEdgeSet): node-based maps here cost as much as a
+  // tenth of the front on patches of many small triangles.
+  const std::size_t count = triangles.size() / 3 - first;
+  vtkRemeshEdgeSet directed;
+  directed.Reserve(3 * count);
   const auto key = &Front::EdgeKey;
   for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
-      ++directed[key(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3])];
-      vertices.insert(triangles[3 * t + k]);
+      if (!directed.Insert(key(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3])))
+      {
+        return { false, "its closed front leaves a fold or a hole" }; // a directed edge twice
+      }
     }
   }
-  std::unordered_set<std::uint64_t> boundary;
+  vtkRemeshEdgeSet boundary;
   for (const auto& side : front)
   {
     if (side[0] != side[1])
     {
-      boundary.insert(key(side[0], side[1]));
+      boundary.Insert(key(side[0], side[1]));
     }
   }
   for (const auto& side : dropped)
   {
-    boundary.erase(key(side[0], side[1]));
+    boundary.Erase(key(side[0], side[1]));
   }
   long edges = 0;
-  for (const auto& entry : directed)
+  for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
-    const vtkIdType a = static_cast<vtkIdType>(entry.first >> 32);
-    const vtkIdType b =
-      static_cast<vtkIdType>((entry.first ^ (static_cast<std::uint64_t>(a) << 32)));
-    const auto reverse = directed.find(key(b, a));
-    const int across = reverse == directed.end() ? 0 : reverse->second;
-    if (entry.second != 1 || across > 1 || (across == 0 && !boundary.count(entry.first)))
+    for (int k = 0; k < 3; ++k)
     {
-      return { false, "its closed front leaves a fold or a hole" };
+      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      const bool across = directed.Contains(key(b, a));
+      if (!across && !boundary.Contains(key(a, b)))
+      {
+        return { false, "its closed front leaves a fold or a hole" };
+      }
+      edges += across ? (a < b ? 1 : 0) : 1;
     }
-    edges += across == 1 ? (a < b ? 1 : 0) : 1;
   }
-  for (std::uint64_t side : boundary)
+  for (const auto& side : front)
   {
-    if (!directed.count(side))
+    if (side[0] != side[1] && boundary.Contains(key(side[0], side[1])) &&
+        !directed.Contains(key(side[0], side[1])))
     {
       return { false, "its closed front misses part of its boundary" };
     }
   }
-  const long euler =
-    static_cast<long>(vertices.size()) - edges + static_cast<long>(triangles.size() / 3 - first);
+  std::vector<vtkIdType> vertices(triangles.begin() + 3 * first, triangles.end());
+  std::sort(vertices.begin(), vertices.end());
+  const long points =
+    static_cast<long>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+  const long euler = points - edges + static_cast<long>(count);
   if (expected != VTK_LONG_MAX && euler != expected)
   {
     return { false,
@@ -1633,6 +1874,31 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
 {
   Front state(locator, size, points, triangles, counts, *this);
   const std::size_t first = triangles.size() / 3;
+  // The patch's area bounds the number of triangles the front can make.
+  double area = 0.0;
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType f : locator.GetFaces())
+  {
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double bary[3] = { 0, 0, 0 };
+      bary[k] = 1.0;
+      locator.Evaluate(f, bary, corner[k]);
+      for (int c = 0; c < 3; ++c)
+      {
+        low[c] = std::min(low[c], corner[k][c]);
+        high[c] = std::max(high[c], corner[k][c]);
+      }
+    }
+    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
+    area += 0.5 * u.Cross(v).Norm();
+  }
+  if (!locator.GetFaces().empty())
+  {
+    state.SetBounds(low, high, area / (0.433 * size.LargestSize() * size.LargestSize()));
+  }
   if (front.empty())
   {
     if (!state.Seed())
@@ -1644,25 +1910,10 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   {
     state.AddSide(side[0], side[1], true);
   }
-  // The patch's area bounds the number of triangles the front can make.
-  double area = 0.0;
-  for (vtkIdType f : locator.GetFaces())
-  {
-    double corner[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      double bary[3] = { 0, 0, 0 };
-      bary[k] = 1.0;
-      locator.Evaluate(f, bary, corner[k]);
-    }
-    const Vec u = Vec(corner[1]) - Vec(corner[0]), v = Vec(corner[2]) - Vec(corner[0]);
-    area += 0.5 * u.Cross(v).Norm();
-  }
   const double h = size.LargestSize();
   const double smallest = std::max(size.MinimumSize, 0.5 * h);
   const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
                           static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
-  state.FirstTriangle = first;
   // Advance, close what is left by ear clipping; where the front is still
   // stuck, remove the triangles around it and advance again, over a wider
   // region each round.
