@@ -417,14 +417,17 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshImprovement::Counts improved =
     improvement.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
   // Line points slide along their lines where needles sit between two lines,
-  // then the inside follows once more.
+  // then the points next to them follow once more.
+  std::vector<char> nearMoved;
   const vtkIdType lineMoves = this->SmoothingIterations > 0
-    ? vtkRemeshLineSmoothing().Execute(host, stages.Features, linePoints, triangles, points)
+    ? vtkRemeshLineSmoothing().Execute(
+        host, stages.Features, linePoints, triangles, points, &nearMoved)
     : 0;
   if (lineMoves > 0)
   {
     vtkRemeshImprovement again;
     again.Iterations = 1;
+    again.Active = &nearMoved;
     const vtkRemeshImprovement::Counts more =
       again.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
     improved.Swaps += more.Swaps;

@@ -308,6 +308,31 @@ vtkIdType vtkRemeshImprovement::CollapseNeedles(
 {
   const vtkIdType n = points.GetNumberOfPoints();
   const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
+  const double sineLimit = std::sin(vtkMath::RadiansFromDegrees(angle));
+  auto sine = [&](vtkIdType t)
+  {
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    return SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+  };
+  auto isNeedle = [&](vtkIdType t)
+  {
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    return points.Kind[ids[0]] != vtkRemeshPointKind::Corner &&
+      points.Kind[ids[1]] != vtkRemeshPointKind::Corner &&
+      points.Kind[ids[2]] != vtkRemeshPointKind::Corner && sine(t) < sineLimit;
+  };
+  std::vector<vtkIdType> needles;
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    if (isNeedle(t))
+    {
+      needles.push_back(t);
+    }
+  }
+  if (needles.empty())
+  {
+    return 0; // the usual case: no adjacency to build
+  }
   std::vector<std::vector<vtkIdType>> around(static_cast<std::size_t>(n));
   for (vtkIdType t = 0; t < count; ++t)
   {
@@ -317,12 +342,6 @@ vtkIdType vtkRemeshImprovement::CollapseNeedles(
     }
   }
   std::vector<char> dead(static_cast<std::size_t>(count), 0);
-  const double sineLimit = std::sin(vtkMath::RadiansFromDegrees(angle));
-  auto sine = [&](vtkIdType t)
-  {
-    const vtkIdType* ids = triangles.data() + 3 * t;
-    return SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
-  };
   auto has = [&](vtkIdType t, vtkIdType v)
   { return triangles[3 * t] == v || triangles[3 * t + 1] == v || triangles[3 * t + 2] == v; };
   std::vector<vtkIdType> shared, neighboursV, neighboursW;
@@ -429,12 +448,10 @@ vtkIdType vtkRemeshImprovement::CollapseNeedles(
     return true;
   };
   vtkIdType collapses = 0;
-  for (vtkIdType t = 0; t < count; ++t)
+  for (const vtkIdType t : needles)
   {
     const vtkIdType* ids = triangles.data() + 3 * t;
-    if (dead[t] || points.Kind[ids[0]] == vtkRemeshPointKind::Corner ||
-      points.Kind[ids[1]] == vtkRemeshPointKind::Corner ||
-      points.Kind[ids[2]] == vtkRemeshPointKind::Corner || !(sine(t) < sineLimit))
+    if (dead[t] || !isNeedle(t))
     {
       continue;
     }
@@ -494,8 +511,14 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   std::vector<vtkIdType>& triangles) const
 {
   Counts counts;
-  Adjacency adjacency = BuildAdjacency(lines, triangles);
-  counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+  // With Active set, a round of moves only (after line points slid).
+  const bool full = this->Active == nullptr;
+  Adjacency adjacency;
+  if (full)
+  {
+    adjacency = BuildAdjacency(lines, triangles);
+    counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+  }
   const vtkIdType n = points.GetNumberOfPoints();
   std::vector<vtkIdType> offsets, incident;
   std::vector<vtkIdType> ring;
@@ -523,7 +546,8 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
     }
     for (vtkIdType v = 0; v < n; ++v)
     {
-      if (points.Kind[v] != vtkRemeshPointKind::Interior || offsets[v + 1] == offsets[v])
+      if (points.Kind[v] != vtkRemeshPointKind::Interior || offsets[v + 1] == offsets[v] ||
+        (this->Active && !(*this->Active)[v]))
       {
         continue;
       }
@@ -631,7 +655,10 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
         ++counts.RejectedMoves;
       }
     }
-    counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+    if (full)
+    {
+      counts.Swaps += this->Swap(adjacency, trianglePatch, points, triangles);
+    }
   };
   for (int iteration = 0; iteration < this->Iterations; ++iteration)
   {
@@ -639,7 +666,7 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   }
   // Needles that swaps and moves could not open: one short edge collapsed
   // each, then the neighbourhood swapped and smoothed once more.
-  counts.Collapses = this->CollapseNeedles(locators, trianglePatch, points, triangles);
+  counts.Collapses = full ? this->CollapseNeedles(locators, trianglePatch, points, triangles) : 0;
   if (counts.Collapses > 0)
   {
     adjacency = BuildAdjacency(lines, triangles);

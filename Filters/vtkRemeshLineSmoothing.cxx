@@ -30,10 +30,15 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
   const vtkRemeshLinePoints& lines,
   const std::vector<vtkIdType>& triangles,
-  vtkRemeshMeshPoints& points) const
+  vtkRemeshMeshPoints& points,
+  std::vector<char>* near) const
 {
   // Triangles of each point.
   const vtkIdType n = points.GetNumberOfPoints();
+  if (near)
+  {
+    near->assign(static_cast<std::size_t>(n), 0);
+  }
   std::vector<vtkIdType> offsets(static_cast<std::size_t>(n + 1), 0), incident(triangles.size());
   for (vtkIdType id : triangles)
   {
@@ -172,6 +177,13 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
           points.HostFace[p], points.Bary.data() + 3 * p);
         s[k] = bestS;
         ++moves;
+        for (vtkIdType j = offsets[p]; near && j < offsets[p + 1]; ++j)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            (*near)[triangles[3 * incident[j] + c]] = 1;
+          }
+        }
       }
     }
   }

@@ -36,12 +36,14 @@ public:
   /// Only points of triangles with an angle below this (degrees) move.
   double Angle = 30.0;
 
-  /// Moves points in place; returns the number of moves kept.
+  /// Moves points in place; returns the number of moves kept. When given,
+  /// `near` flags (one per point) the moved points and their neighbours.
   vtkIdType Execute(const vtkRemeshHostSurface& host,
     const vtkRemeshFeatures& features,
     const vtkRemeshLinePoints& lines,
     const std::vector<vtkIdType>& triangles,
-    vtkRemeshMeshPoints& points) const;
+    vtkRemeshMeshPoints& points,
+    std::vector<char>* near = nullptr) const;
 };
 
 #endif
