@@ -222,6 +222,7 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
   quality.MinimumAngle = 180.0;
   vtkIdType low = 0;
   quality.MinimumAngleAwayFromCorners = 180.0;
+  quality.MaximumAngleAwayFromCorners = 0.0;
   for (vtkIdType t = 0; t < n; ++t)
   {
     const double* x[3];
@@ -248,7 +249,7 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
     sum += q;
     quality.MinimumQuality = std::min(quality.MinimumQuality, q);
     low += q < 0.5 ? 1 : 0;
-    double smallest = 180.0;
+    double smallest = 180.0, largest = 0.0;
     bool atCorner = false;
     for (int k = 0; k < 3; ++k)
     {
@@ -265,10 +266,12 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
       quality.MinimumAngle = std::min(quality.MinimumAngle, angle);
       quality.MaximumAngle = std::max(quality.MaximumAngle, angle);
       smallest = std::min(smallest, angle);
+      largest = std::max(largest, angle);
     }
     if (!atCorner)
     {
       quality.MinimumAngleAwayFromCorners = std::min(quality.MinimumAngleAwayFromCorners, smallest);
+      quality.MaximumAngleAwayFromCorners = std::max(quality.MaximumAngleAwayFromCorners, largest);
     }
     if (smallest < 25.0)
     {

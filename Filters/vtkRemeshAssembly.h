@@ -39,6 +39,8 @@ public:
     /// Smallest angle of the triangles that have no corner point (degrees):
     /// at a corner the input's own angle may force a smaller one.
     double MinimumAngleAwayFromCorners = 0.0;
+    /// Largest angle of the triangles that have no corner point (degrees).
+    double MaximumAngleAwayFromCorners = 0.0;
     vtkIdType SmallAngleTriangles = 0;          ///< smallest angle below 25 degrees
     vtkIdType SmallAngleTrianglesAtCorners = 0; ///< of those, the ones with a corner point
   };

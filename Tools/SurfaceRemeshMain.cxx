@@ -549,6 +549,8 @@ int main(int argc, char* argv[])
       report.Set("quality", "edges_in_band", count("EdgesInBand"));
       report.Set(
         "quality", "minimum_angle_away_from_corners", count("MinimumAngleAwayFromCorners"));
+      report.Set(
+        "quality", "maximum_angle_away_from_corners", count("MaximumAngleAwayFromCorners"));
       report.Set("quality", "small_angle_triangles", count("SmallAngleTriangles"));
       report.Set(
         "quality", "small_angle_triangles_at_corners", count("SmallAngleTrianglesAtCorners"));

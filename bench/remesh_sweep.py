@@ -46,6 +46,8 @@ minAng      quality.minimum_angle in degrees (report).
 minAngNC    quality.minimum_angle_away_from_corners: the same over triangles
             with no corner point (at a corner the input's angle may force less).
 maxAng      quality.maximum_angle in degrees (report).
+maxAngNC    quality.maximum_angle_away_from_corners: the same over triangles
+            with no corner point.
 q<0.5       quality.low_quality_fraction: fraction of triangles with q < 0.5.
 band        quality.edges_in_band: fraction of edges whose length is in the
             tool's accepted band around the target h.
@@ -537,6 +539,7 @@ COLUMNS = [  # header, width, row -> text
     ("minAng", 6, lambda r: fmt(r.get("minimum_angle"), "%.1f")),
     ("minAngNC", 8, lambda r: fmt(r.get("minimum_angle_away_from_corners"), "%.1f")),
     ("maxAng", 6, lambda r: fmt(r.get("maximum_angle"), "%.1f")),
+    ("maxAngNC", 8, lambda r: fmt(r.get("maximum_angle_away_from_corners"), "%.1f")),
     ("q<0.5", 6, lambda r: fmt(r.get("low_quality_fraction"), "%.4f")),
     ("band", 5, lambda r: fmt(r.get("edges_in_band"), "%.3f")),
     ("bnd o/i", 11, lambda r: "%s/%s" % (fmt(r.get("boundary_out"), "%d"), fmt(r.get("boundary_in"), "%d"))),
@@ -627,7 +630,8 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     timings = report.get("timings_s", {})
     row["triangles"] = report.get("output", {}).get("triangles")
     for key in ("mean_quality", "minimum_angle", "maximum_angle", "low_quality_fraction", "edges_in_band",
-                "target_edge_length", "minimum_angle_away_from_corners", "small_angle_triangles",
+                "target_edge_length", "minimum_angle_away_from_corners",
+                "maximum_angle_away_from_corners", "small_angle_triangles",
                 "small_angle_triangles_at_corners"):
         row[key] = quality.get(key)
     seconds = sum(timings.get(key, 0.0) for key in SPEED_TIMINGS)
@@ -796,6 +800,7 @@ def main(argv=None):
         return pick(values) if values else None
 
     for key, pick, label in (("minimum_angle_away_from_corners", min, "min angle away from corners"),
+                             ("maximum_angle_away_from_corners", max, "max angle away from corners"),
                              ("low_quality_fraction", max, "fraction q<0.5"),
                              ("edges_in_band", min, "edges in band"),
                              ("dmax_h", max, "dmax/h"), ("dback_max_h", max, "dback/h"),
