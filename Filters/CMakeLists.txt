@@ -17,6 +17,7 @@ set(private_classes
   vtkRemeshLineSmoothing
   vtkRemeshLocalRemesher
   vtkRemeshPatchRecovery
+  vtkRemeshSelfIntersection
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery)
 

@@ -267,6 +267,8 @@ void AddRecoveryValues(vtkFieldData* fieldData,
   AddValue(fieldData, "RecoveryMovedPoints", static_cast<double>(counts.Moved));
   AddValue(fieldData, "RecoveryUndonePoints", static_cast<double>(counts.Undone));
   AddValue(fieldData, "RecoveryBadTriangles", static_cast<double>(counts.BadTriangles));
+  AddValue(
+    fieldData, "RecoveryIntersectingPairs", static_cast<double>(counts.IntersectingPairs));
   AddValue(fieldData, "TimeRecovery", recoverySeconds);
   if (!distances)
   {

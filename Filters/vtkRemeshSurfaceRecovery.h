@@ -68,6 +68,7 @@ public:
     vtkIdType Moved = 0;        ///< points whose position changed (and stayed changed)
     vtkIdType Undone = 0;       ///< points whose move was undone by the triangle checks
     vtkIdType BadTriangles = 0; ///< triangles found flipped or degenerate (before undoing)
+    vtkIdType IntersectingPairs = 0; ///< new intersecting pairs found (before undoing)
     int Passes = 0;             ///< check-and-undo passes
   };
 

@@ -24,6 +24,7 @@ set(test_sources
   Cxx/TestRemeshLineSmoothing.cxx
   Cxx/TestRemeshLocalRemesher.cxx
   Cxx/TestRemeshPatchRecovery.cxx
+  Cxx/TestRemeshSelfIntersection.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx
   Cxx/TestSharedData.cxx
   Cxx/TestSurfaceFeatureRecovery.cxx)

@@ -558,6 +558,7 @@ int main(int argc, char* argv[])
       report.Set("recovery", "moved_points", count("RecoveryMovedPoints"));
       report.Set("recovery", "undone_points", count("RecoveryUndonePoints"));
       report.Set("recovery", "bad_triangles", count("RecoveryBadTriangles"));
+      report.Set("recovery", "intersecting_pairs", count("RecoveryIntersectingPairs"));
       // Distances new mesh <-> input, absolute and divided by h.
       const std::pair<const char*, const char*> distances[] = { { "max_out_to_in", "MaxOutToIn" },
         { "mean_out_to_in", "MeanOutToIn" },

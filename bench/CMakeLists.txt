@@ -10,6 +10,7 @@ target_link_libraries(dsr-bench-features PRIVATE
 # its test is Testing/Bench/TestCheckSelfIntersections.py).
 add_executable(dsr-check-intersections CheckSelfIntersections.cxx)
 target_link_libraries(dsr-check-intersections PRIVATE
+  DiscreteSurfaceRemesher::Filters
   dsr_surface_io
   VTK::CommonCore
   VTK::CommonDataModel)
