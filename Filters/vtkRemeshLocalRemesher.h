@@ -18,10 +18,15 @@
  *      than 4/3 h are split, shorter than 4/5 h collapsed, swapped to the
  *      larger smallest angle, and interior points moved tangentially to the
  *      centre of their neighbours and projected back onto the patch.
- * Every operation is undone unless no triangle folds over (normal against
- * the host's smooth normal, or turned by more than 90 degrees) and a
- * collapse keeps the link condition, so topology and orientation are those of
- * the host patch. Line points and corners never move.
+ * An operation is refused when a new triangle would be degenerate, turn by
+ * more than 90 degrees, face the patch's smooth normal worse than the worst
+ * triangle it replaces (or than the wanted 0.3 cosine), or, once the
+ * boundary conforms, face against the host face under its centroid (the
+ * smooth normal cannot tell the two sides of a thin part apart); a collapse
+ * must keep the link condition, and no operation joins two pinch corners
+ * (non-manifold host vertices) where the host does not. So topology and
+ * orientation are those of the host patch. Line points and corners never
+ * move.
  *
  * Cost: each round is linear in the number of the patch's triangles.
  */
