@@ -646,6 +646,11 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
   };
   for (int pass = 0; pass < 8; ++pass)
   {
+    // First no triangle may come to face the smooth normal worse than the
+    // worst it replaces (turns that add up to a fold are refused); in the
+    // last passes only folds count: the boundary must conform whatever the
+    // shape.
+    const double facing = pass < 4 ? 0.0 : -1.0;
     int left = 0;
     for (std::size_t v = 0; v < mesh.V.size(); ++v)
     {
@@ -664,12 +669,11 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
         }
       }
       std::sort(along.begin(), along.end());
-      // Only folds count here: the boundary must conform whatever the shape.
       auto into = [&]()
       {
         for (const auto& candidate : along)
         {
-          if (mesh.Collapse(static_cast<int>(v), candidate.second, -1.0, VTK_DOUBLE_MAX))
+          if (mesh.Collapse(static_cast<int>(v), candidate.second, facing, VTK_DOUBLE_MAX))
           {
             ++counts.Collapses;
             return true;
@@ -684,7 +688,7 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
         for (int u : neighbours)
         {
           if (mesh.V[u].Alive && !mesh.V[u].OnLine &&
-            mesh.Collapse(u, static_cast<int>(v), -1.0, VTK_DOUBLE_MAX))
+            mesh.Collapse(u, static_cast<int>(v), facing, VTK_DOUBLE_MAX))
           {
             ++counts.Collapses;
           }
@@ -697,10 +701,10 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
     {
       break;
     }
-    swapRound(-1.0);
+    swapRound(facing);
     for (std::size_t v = 0; v < mesh.V.size(); ++v)
     {
-      if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), -1.0))
+      if (mesh.V[v].Alive && mesh.Smooth(static_cast<int>(v), facing))
       {
         ++counts.Moves;
       }
