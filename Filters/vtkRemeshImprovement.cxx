@@ -4,6 +4,7 @@
 
 #include "vtkMath.h"
 #include "vtkRemeshHostLocator.h"
+#include "vtkRemeshVector.h"
 
 #include <algorithm>
 #include <array>
@@ -27,22 +28,6 @@ void Normal(const double* a, const double* b, const double* c, double n[3])
   const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   vtkMath::Cross(u, v, n);
   vtkMath::Normalize(n);
-}
-
-//------------------------------------------------------------------------------
-// Sine of the smallest angle of a triangle: 2 A over the two longest edges
-// (the smallest angle is at most 60 degrees, where the sine is monotone).
-double SmallestSine(const double* a, const double* b, const double* c)
-{
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
-  double n[3];
-  vtkMath::Cross(u, v, n);
-  double l[3] = { vtkMath::Dot(u, u), vtkMath::Dot(v, v), vtkMath::Dot(w, w) };
-  std::sort(l, l + 3);
-  const double product = std::sqrt(l[1] * l[2]);
-  return product > 0.0 ? vtkMath::Norm(n) / product : 0.0;
 }
 
 //------------------------------------------------------------------------------
@@ -187,7 +172,7 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
     {
       const vtkIdType* ids = triangles.data() + 3 * t;
       sine[t] =
-        SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+        vtkRemeshSmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
     }
     return sine[t];
   };
@@ -230,8 +215,8 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
       // The gain first: most edges of a fresh front mesh have none, and it
       // costs less than the four normals of the shape tests.
       const double before = std::min(sineOf(t1), sineOf(t2));
-      if (!(SmallestSine(xr, xp, xs) > before + 0.005) ||
-          !(SmallestSine(xs, xq, xr) > before + 0.005))
+      if (!(vtkRemeshSmallestSine(xr, xp, xs) > before + 0.005) ||
+          !(vtkRemeshSmallestSine(xs, xq, xr) > before + 0.005))
       {
         continue; // no gain
       }
@@ -312,7 +297,7 @@ vtkIdType vtkRemeshImprovement::CollapseNeedles(
   auto sine = [&](vtkIdType t)
   {
     const vtkIdType* ids = triangles.data() + 3 * t;
-    return SmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
+    return vtkRemeshSmallestSine(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]));
   };
   auto isNeedle = [&](vtkIdType t)
   {
@@ -421,7 +406,7 @@ vtkIdType vtkRemeshImprovement::CollapseNeedles(
       {
         return false;
       }
-      worstAfter = std::min(worstAfter, SmallestSine(x[0], x[1], x[2]));
+      worstAfter = std::min(worstAfter, vtkRemeshSmallestSine(x[0], x[1], x[2]));
     }
     if (!(worstAfter > worstBefore + 1e-3))
     {

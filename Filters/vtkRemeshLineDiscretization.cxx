@@ -103,6 +103,43 @@ void vtkRemeshLineDiscretization::LocateOnEdge(const vtkRemeshHostSurface& host,
 }
 
 //------------------------------------------------------------------------------
+std::size_t vtkRemeshLineDiscretization::FindSegment(const vtkRemeshHostSurface& host,
+  const vtkRemeshLine& line,
+  const double x[3],
+  std::size_t first,
+  double tolerance,
+  double& t)
+{
+  std::size_t best = first;
+  double bestDistance = VTK_DOUBLE_MAX;
+  t = 0.0;
+  for (std::size_t i = first; i + 1 < line.Vertices.size(); ++i)
+  {
+    const double* a = host.GetPoint(line.Vertices[i]);
+    const double* b = host.GetPoint(line.Vertices[i + 1]);
+    const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double ax[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+    const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    const double along = len2 > 0.0
+      ? std::min(1.0, std::max(0.0, (ax[0] * ab[0] + ax[1] * ab[1] + ax[2] * ab[2]) / len2))
+      : 0.0;
+    const double foot[3] = { a[0] + ab[0] * along, a[1] + ab[1] * along, a[2] + ab[2] * along };
+    const double d = Distance(foot, x);
+    if (d < bestDistance)
+    {
+      bestDistance = d;
+      best = i;
+      t = along;
+    }
+    if (d <= tolerance)
+    {
+      break;
+    }
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
   const vtkRemeshPatches& patches,

@@ -22,6 +22,8 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkRemeshTypes.h"                          // for the structs
 
+#include <cstddef> // for std::size_t
+
 class vtkRemeshHostSurface;
 class vtkRemeshSizingField;
 
@@ -42,6 +44,17 @@ public:
     double t,
     vtkIdType& face,
     double bary[3]);
+
+  /// The segment of `line` (from its vertex i to i + 1) that holds the point
+  /// x: the closest, searched forward from segment `first` (a line's points
+  /// are in order along it) and stopped at the first one within `tolerance`;
+  /// `t` is the parameter of the closest point on it.
+  static std::size_t FindSegment(const vtkRemeshHostSurface& host,
+    const vtkRemeshLine& line,
+    const double x[3],
+    std::size_t first,
+    double tolerance,
+    double& t);
 };
 
 #endif

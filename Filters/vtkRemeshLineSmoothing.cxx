@@ -13,16 +13,6 @@
 namespace
 {
 using Vec = vtkRemeshVector;
-
-//------------------------------------------------------------------------------
-// Sine of the smallest angle of a triangle (at most 60 degrees: monotone).
-double SmallestSine(const Vec& a, const Vec& b, const Vec& c)
-{
-  double l[3] = { (b - a).Dot(b - a), (c - a).Dot(c - a), (c - b).Dot(c - b) };
-  std::sort(l, l + 3);
-  const double product = std::sqrt(l[1] * l[2]);
-  return product > 0.0 ? (b - a).Cross(c - a).Norm() / product : 0.0;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -80,7 +70,7 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
       {
         return -1.0;
       }
-      worst = std::min(worst, SmallestSine(a, b, c));
+      worst = std::min(worst, vtkRemeshSmallestSine(a, b, c));
     }
     return worst;
   };
@@ -109,27 +99,27 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
       std::size_t segment = 0;
       for (std::size_t k = 1; k + 1 < ids.size(); ++k)
       {
-        const Vec x(points.GetPoint(ids[k]));
-        double best = VTK_DOUBLE_MAX;
-        for (std::size_t i = segment; i + 1 < line.Vertices.size(); ++i)
-        {
-          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
-          const Vec ab = b - a;
-          const double len2 = ab.Dot(ab);
-          const double t = len2 > 0.0 ? std::min(1.0, std::max(0.0, (x - a).Dot(ab) / len2)) : 0.0;
-          const double d = (a + ab * t - x).Norm();
-          if (d < best)
-          {
-            best = d;
-            segment = i;
-            s[k] = at[i] + t * std::sqrt(len2);
-          }
-          if (d <= 1e-12 * (1.0 + at.back()))
-          {
-            break;
-          }
-        }
+        double t;
+        segment = vtkRemeshLineDiscretization::FindSegment(
+          host, line, points.GetPoint(ids[k]), segment, 1e-12 * (1.0 + at.back()), t);
+        const Vec a(host.GetPoint(line.Vertices[segment]));
+        const Vec b(host.GetPoint(line.Vertices[segment + 1]));
+        s[k] = at[segment] + t * (b - a).Norm();
       }
+      // The point at arc length `target` along the line: its segment and
+      // parameter t there.
+      auto pointAt = [&](double target, std::size_t& segmentOf, double& t)
+      {
+        segmentOf = static_cast<std::size_t>(
+          std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(at.size()) - 2,
+            std::max<std::ptrdiff_t>(
+              0, std::upper_bound(at.begin(), at.end(), target) - at.begin() - 1)));
+        const double span = at[segmentOf + 1] - at[segmentOf];
+        t = span > 0.0 ? std::min(1.0, std::max(0.0, (target - at[segmentOf]) / span)) : 0.0;
+        const Vec a(host.GetPoint(line.Vertices[segmentOf]));
+        const Vec b(host.GetPoint(line.Vertices[segmentOf + 1]));
+        return a + (b - a) * t;
+      };
       for (std::size_t k = 1; k + 1 < ids.size(); ++k)
       {
         const vtkIdType p = ids[k];
@@ -142,36 +132,29 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
         {
           continue;
         }
-        double bestWorst = now + 1e-3, bestS = -1.0;
+        double bestWorst = now + 1e-3, bestS = -1.0, t = 0.0;
+        std::size_t i = 0;
+        Vec x(0, 0, 0);
         for (const double f : { 0.35, 0.42, 0.5, 0.58, 0.65 })
         {
           const double target = s[k - 1] + f * (s[k + 1] - s[k - 1]);
-          const std::size_t i = static_cast<std::size_t>(
-            std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(at.size()) - 2,
-              std::max<std::ptrdiff_t>(0,
-                std::upper_bound(at.begin(), at.end(), target) - at.begin() - 1)));
-          const double span = at[i + 1] - at[i];
-          const double t = span > 0.0 ? (target - at[i]) / span : 0.0;
-          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
-          const double worst = worstAround(p, a + (b - a) * t);
+          std::size_t candidateSegment;
+          double candidateT;
+          const Vec candidate = pointAt(target, candidateSegment, candidateT);
+          const double worst = worstAround(p, candidate);
           if (worst > bestWorst)
           {
             bestWorst = worst;
             bestS = target;
+            i = candidateSegment;
+            t = candidateT;
+            x = candidate;
           }
         }
         if (bestS < 0.0)
         {
           continue;
         }
-        const std::size_t i = static_cast<std::size_t>(
-          std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(at.size()) - 2,
-            std::max<std::ptrdiff_t>(
-              0, std::upper_bound(at.begin(), at.end(), bestS) - at.begin() - 1)));
-        const double span = at[i + 1] - at[i];
-        const double t = span > 0.0 ? std::min(1.0, std::max(0.0, (bestS - at[i]) / span)) : 0.0;
-        const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
-        const Vec x = a + (b - a) * t;
         std::copy(&x.x, &x.x + 3, points.X.begin() + 3 * p);
         vtkRemeshLineDiscretization::LocateOnEdge(host, line.Edges[i], line.Vertices[i], t,
           points.HostFace[p], points.Bary.data() + 3 * p);

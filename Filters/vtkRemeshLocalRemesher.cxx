@@ -6,6 +6,7 @@
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshVector.h"
 
@@ -572,26 +573,9 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       for (std::size_t k = 1; k + 1 < ids.size(); ++k)
       {
         const Vec x(points.GetPoint(ids[k]));
-        // The segment of the line that holds the point (points are in order).
-        std::size_t best = segment;
-        double bestDistance = VTK_DOUBLE_MAX;
-        for (std::size_t i = segment; i + 1 < n; ++i)
-        {
-          const Vec a(host.GetPoint(line.Vertices[i])), b(host.GetPoint(line.Vertices[i + 1]));
-          const Vec ab = b - a;
-          const double len2 = ab.Dot(ab);
-          const double t = len2 > 0.0 ? std::min(1.0, std::max(0.0, (x - a).Dot(ab) / len2)) : 0.0;
-          const double d = (a + ab * t - x).Norm();
-          if (d < bestDistance)
-          {
-            bestDistance = d;
-            best = i;
-          }
-          if (d < 1e-9 * h)
-          {
-            break;
-          }
-        }
+        double along;
+        const std::size_t best =
+          vtkRemeshLineDiscretization::FindSegment(host, line, &x.x, segment, 1e-9 * h, along);
         if (best != segment)
         {
           segment = best;

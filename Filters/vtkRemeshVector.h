@@ -10,7 +10,8 @@
 #ifndef vtkRemeshVector_h
 #define vtkRemeshVector_h
 
-#include <cmath> // for std::sqrt
+#include <algorithm> // for std::sort
+#include <cmath>     // for std::sqrt
 
 struct vtkRemeshVector
 {
@@ -43,6 +44,23 @@ struct vtkRemeshVector
     return n > 0.0 ? *this * (1.0 / n) : vtkRemeshVector(0, 0, 0);
   }
 };
+
+/// Sine of the smallest angle of the triangle (a, b, c): twice its area over
+/// its two longest edges (the smallest angle is at most 60 degrees, where the
+/// sine is monotone); 0 for a degenerate triangle.
+inline double vtkRemeshSmallestSine(
+  const vtkRemeshVector& a, const vtkRemeshVector& b, const vtkRemeshVector& c)
+{
+  const vtkRemeshVector u = b - a, v = c - a, w = c - b;
+  double l[3] = { u.Dot(u), v.Dot(v), w.Dot(w) };
+  std::sort(l, l + 3);
+  const double product = std::sqrt(l[1] * l[2]);
+  return product > 0.0 ? u.Cross(v).Norm() / product : 0.0;
+}
+inline double vtkRemeshSmallestSine(const double* a, const double* b, const double* c)
+{
+  return vtkRemeshSmallestSine(vtkRemeshVector(a), vtkRemeshVector(b), vtkRemeshVector(c));
+}
 
 #endif
 // VTK-HeaderTest-Exclude: vtkRemeshVector.h
