@@ -25,6 +25,14 @@
 class vtkRemeshEdgeSet
 {
 public:
+  /// The key of the undirected edge between two point ids (each below 2^32).
+  static std::uint64_t UndirectedKey(std::int64_t a, std::int64_t b)
+  {
+    const auto low = static_cast<std::uint64_t>(a < b ? a : b);
+    const auto high = static_cast<std::uint64_t>(a < b ? b : a);
+    return (low << 32) | high;
+  }
+
   /// Adds `key`; false if it was there already.
   bool Insert(std::uint64_t key)
   {

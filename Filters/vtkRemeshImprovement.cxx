@@ -14,12 +14,7 @@
 
 namespace
 {
-//------------------------------------------------------------------------------
-std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
-{
-  const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
-  return (static_cast<std::uint64_t>(lo) << 32) ^ static_cast<std::uint64_t>(hi);
-}
+constexpr auto EdgeKey = &vtkRemeshEdgeSet::UndirectedKey;
 
 //------------------------------------------------------------------------------
 void Normal(const double* a, const double* b, const double* c, double n[3])

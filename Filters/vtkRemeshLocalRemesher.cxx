@@ -4,6 +4,7 @@
 
 #include "vtkMath.h"
 #include "vtkRemeshAdvancingFront.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshLineDiscretization.h"
@@ -21,13 +22,7 @@ namespace
 {
 using Vec = vtkRemeshVector;
 
-//------------------------------------------------------------------------------
-std::uint64_t EdgeKey(int a, int b)
-{
-  const auto low = static_cast<std::uint64_t>(std::min(a, b));
-  const auto high = static_cast<std::uint64_t>(std::max(a, b));
-  return (low << 32) | high;
-}
+constexpr auto EdgeKey = &vtkRemeshEdgeSet::UndirectedKey;
 
 //------------------------------------------------------------------------------
 // Smallest angle (radians) of a triangle.
