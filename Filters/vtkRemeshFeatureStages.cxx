@@ -100,10 +100,6 @@ vtkRemeshStatus vtkRemeshFeatureStages::Execute(vtkPolyData* input,
 
   // Feature edges, corners and the lines between corners.
   timer->StartTimer();
-  vtkRemeshFeatureDetection detection;
-  detection.FeatureAngle = this->FeatureAngle;
-  detection.CornerAngle = this->CornerAngle;
-  detection.DetectRidges = this->DetectRidges;
   this->FaceRegions = std::move(faceRegions);
   this->UserEdges.clear();
   if (userLines)
@@ -111,9 +107,7 @@ vtkRemeshStatus vtkRemeshFeatureStages::Execute(vtkPolyData* input,
     this->UserEdges =
       vtkRemeshSurfaceOutput::MatchUserEdges(userLines, this->Host, this->Prepared.MergeTolerance);
   }
-  detection.FaceRegions = this->FaceRegions;
-  detection.UserEdges = this->UserEdges;
-  this->Features = detection.Execute(this->Host);
+  this->Features = this->DetectFeatures({});
   if (this->Features.UnmatchedUserSegments > 0)
   {
     this->Warnings.push_back(
@@ -158,6 +152,19 @@ bool vtkRemeshFeatureStages::Report(vtkObject* filter,
   }
   result = 1;
   return !this->Aborted;
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshFeatures vtkRemeshFeatureStages::DetectFeatures(const std::vector<char>& suppressed) const
+{
+  vtkRemeshFeatureDetection detection;
+  detection.FeatureAngle = this->FeatureAngle;
+  detection.CornerAngle = this->CornerAngle;
+  detection.DetectRidges = this->DetectRidges;
+  detection.FaceRegions = this->FaceRegions;
+  detection.UserEdges = this->UserEdges;
+  detection.SuppressedRidges = suppressed;
+  return detection.Execute(this->Host);
 }
 
 //------------------------------------------------------------------------------
@@ -227,14 +234,7 @@ vtkIdType vtkRemeshFeatureStages::SuppressSmallPatches(double area)
       break;
     }
     dropped += more;
-    vtkRemeshFeatureDetection detection;
-    detection.FeatureAngle = this->FeatureAngle;
-    detection.CornerAngle = this->CornerAngle;
-    detection.DetectRidges = this->DetectRidges;
-    detection.FaceRegions = this->FaceRegions;
-    detection.UserEdges = this->UserEdges;
-    detection.SuppressedRidges = suppressed;
-    this->Features = detection.Execute(this->Host);
+    this->Features = this->DetectFeatures(suppressed);
     this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
   }
   return dropped;

@@ -76,6 +76,10 @@ public:
     int& result) const;
 
 private:
+  /// Feature detection on the host with this object's parameters, its face
+  /// regions and user edges, and the ridge edges `suppressed` (may be empty).
+  vtkRemeshFeatures DetectFeatures(const std::vector<char>& suppressed) const;
+
   // Kept from Execute for SuppressSmallPatches.
   std::vector<int> FaceRegions;
   std::vector<std::array<vtkIdType, 2>> UserEdges;
