@@ -32,9 +32,21 @@
  *      derivatives T_ij and -T_ji is the edge's curve. An end whose angle a
  *      exceeds twice the other end's is held to twice it (on a circular arc
  *      both are equal; a long flat edge next to a fine fillet gets a normal
- *      leaning towards the fillet at one end only, and would bulge); its mid-point, x_ij = (x_i +
- * x_j) / 2 + (T_ij + T_ji) / 8, is the paper's mid-side point from the end positions and normals
- * (eqs. 9-10);
+ *      leaning towards the fillet at one end only, and would bulge). No
+ *      angle may exceed asin(16 e / c), e the chord error along the edge
+ *      (below), so that the curve stays within about 4 e of its chord.
+ *      The mid-point x_ij = (x_i + x_j) / 2 + (T_ij + T_ji) / 8 is the
+ *      paper's mid-side point from the end positions and normals
+ *      (eqs. 9-10). Chord error: across an inner edge of a patch whose
+ *      faces meet at angle d, with l the narrower face's width across it,
+ *      the sagitta l d / 8; at a line's inner vertex, the same from the
+ *      line's turn and its shorter edge there. An edge's chord error is the
+ *      largest sagitta around its two ends (on a line edge, the line's own
+ *      where it turns). A tessellation made to a chord tolerance has about
+ *      the same error everywhere, so a flat face framed by fine fillets,
+ *      whose normals all lean towards the fillets, stays flat; on an evenly
+ *      refined smooth surface an edge's curve leaves its chord by about
+ *      2 e, inside the limit;
  *   4. evaluation: Quadratic = the 6-node triangle on the corners and the
  *      three mid-side points (eq. 11); Cubic = the PN triangle (A. Vlachos et
  *      al., "Curved PN triangles", I3D 2001): edge control points x_i + T_ij / 3,
@@ -60,14 +72,18 @@
 
 #include <algorithm>
 #include <array>
-#include <iterator>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <tuple>
 
 namespace
 {
 // Largest ratio between the chord-tangent angles at the two ends of an edge.
 constexpr double AsymmetryLimit = 2.0;
+// Largest distance of an edge's curve from its chord, in chord errors of its
+// ends (the largest sagitta around each end, or a line's own).
+constexpr double DeviationLimit = 4.0;
 
 //------------------------------------------------------------------------------
 double Dot(const double a[3], const double b[3])
@@ -324,6 +340,84 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
       this->EdgeIndex[line.Edges[i]] = static_cast<vtkIdType>(i);
     }
   }
+
+  // 3. The tessellation's own chord error along each edge. Across an inner
+  // edge of a patch whose two faces meet at angle d, with l the smaller of
+  // their widths across it, the surface turns like an arc of sagitta l d / 8
+  // over the narrower face. The chord error of an edge is the largest such
+  // value around its two ends. A tessellation made to a chord tolerance
+  // (CAD) has about the same error everywhere, so a long flat or straight
+  // edge next to a fine fillet stays (nearly) straight, although the
+  // fillet's faces tilt the vertex normals at its ends; on an evenly
+  // refined smooth surface an edge's curve leaves its chord by about twice
+  // this error, which DeviationLimit allows with a margin of two.
+  const vtkIdType numberOfEdges = host.GetNumberOfEdges();
+  std::vector<double> sagitta(static_cast<std::size_t>(numberOfEdges), -1.0);
+  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  {
+    if (host.EdgeFaces.GetRowSize(e) != 2 ||
+        (!features.EdgeLine.empty() && features.EdgeLine[e] >= 0))
+    {
+      continue;
+    }
+    const vtkIdType* two = host.EdgeFaces.GetRow(e);
+    const double length =
+      std::sqrt(Distance2(host.GetPoint(host.Edges[e][0]), host.GetPoint(host.Edges[e][1])));
+    const double cosine = Dot(host.GetFaceNormal(two[0]), host.GetFaceNormal(two[1]));
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double width = 2.0 * std::min(host.FaceAreas[two[0]], host.FaceAreas[two[1]]) / length;
+    sagitta[e] = width * std::acos(std::min(1.0, std::max(-1.0, cosine))) / 8.0;
+  }
+  std::vector<double> vertexDeviation(static_cast<std::size_t>(numberOfVertices), -1.0);
+  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  {
+    for (const vtkIdType v : host.Edges[e])
+    {
+      vertexDeviation[v] = std::max(vertexDeviation[v], sagitta[e]);
+    }
+  }
+  this->EdgeDeviation.resize(static_cast<std::size_t>(numberOfEdges));
+  for (vtkIdType e = 0; e < numberOfEdges; ++e)
+  {
+    const double largest =
+      std::max(vertexDeviation[host.Edges[e][0]], vertexDeviation[host.Edges[e][1]]);
+    // Nothing known (no inner edge at either end): no limit.
+    this->EdgeDeviation[e] = largest >= 0.0 ? largest : std::numeric_limits<double>::infinity();
+  }
+  // On a line, the same from the line's own turn at each inner vertex:
+  // l d / 8 with d the angle between its two edges there and l the shorter.
+  this->LineDeviations.resize(features.Lines.size());
+  for (std::size_t l = 0; l < features.Lines.size(); ++l)
+  {
+    const auto& vertices = features.Lines[l].Vertices;
+    const std::size_t n = vertices.size();
+    auto& deviation = this->LineDeviations[l];
+    deviation.assign(n, -1.0); // -1: not known (an open line's ends)
+    const bool closed = features.Lines[l].Closed && n > 3;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const bool inner = i > 0 && i + 1 < n;
+      if (!inner && !closed)
+      {
+        continue;
+      }
+      const vtkIdType before = vertices[inner ? i - 1 : n - 2];
+      const vtkIdType after = vertices[inner ? i + 1 : 1];
+      const double* xa = host.GetPoint(before);
+      const double* xi = host.GetPoint(vertices[i]);
+      const double* xb = host.GetPoint(after);
+      double u[3] = { xi[0] - xa[0], xi[1] - xa[1], xi[2] - xa[2] };
+      double w[3] = { xb[0] - xi[0], xb[1] - xi[1], xb[2] - xi[2] };
+      const double shorter = std::sqrt(std::min(Dot(u, u), Dot(w, w)));
+      if (Normalize(u) && Normalize(w))
+      {
+        deviation[i] = shorter * std::acos(std::min(1.0, std::max(-1.0, Dot(u, w)))) / 8.0;
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -401,10 +495,30 @@ void vtkRemeshSurfaceRecovery::Surface::Tangent(vtkIdType face,
   const double along = Dot(mine, chord) / mineLength;
   const double angle = std::acos(std::min(1.0, std::max(-1.0, along)));
   const double other = std::acos(std::min(1.0, std::max(-1.0, -Dot(theirs, chord) / theirLength)));
+  // The edge's curve may leave its chord by at most DeviationLimit times the
+  // chord error at either end: c sin(a) / 4 <= that.
+  const vtkIdType edge = this->Host.FaceEdges[3 * face + ((to - from + 3) % 3 == 1 ? from : to)];
+  // On a line, the line's own chord error where it turns at an end of the
+  // edge; else (an edge between two corners) that of the surface around.
+  double chordError = this->EdgeDeviation[edge];
+  const vtkIdType line = this->Features.EdgeLine.empty() ? -1 : this->Features.EdgeLine[edge];
+  if (line >= 0 && this->EdgeIndex[edge] >= 0)
+  {
+    const auto& along = this->LineDeviations[line];
+    const std::size_t index = static_cast<std::size_t>(this->EdgeIndex[edge]);
+    const double known = std::max(along[index], along[index + 1]);
+    if (known >= 0.0)
+    {
+      chordError = known;
+    }
+  }
+  const double allowed = DeviationLimit * 4.0 * chordError / length;
+  const double kept =
+    std::min({ angle, AsymmetryLimit * other, allowed < 1.0 ? std::asin(allowed) : angle });
   // Length: the projection (c cos a) or, with circle tangents,
   // c / cos^2(a / 2) = 2 c / (1 + cos a), the Hermite derivative that makes
   // the curve of a circular arc with symmetric ends that arc to O(a^6).
-  if (!(along > 0.0) || angle <= AsymmetryLimit * other)
+  if (!(along > 0.0) || kept >= angle)
   {
     const double scale =
       this->CircleTangents ? 2.0 * length * length / ((length + mineLength) * mineLength) : 1.0;
@@ -414,8 +528,7 @@ void vtkRemeshSurfaceRecovery::Surface::Tangent(vtkIdType face,
     }
     return;
   }
-  // Held to AsymmetryLimit times the other end's angle, in the same plane.
-  const double kept = AsymmetryLimit * other;
+  // Held to the smaller angle, in the same plane.
   double across[3] = { mine[0] / mineLength - along * chord[0],
     mine[1] / mineLength - along * chord[1],
     mine[2] / mineLength - along * chord[2] };
@@ -782,7 +895,10 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       changed = false;
       const auto pairs = intersection.Execute(points.X, triangles).Examples;
       std::vector<std::pair<vtkIdType, vtkIdType>> added;
-      std::set_difference(pairs.begin(), pairs.end(), pairsBefore.begin(), pairsBefore.end(),
+      std::set_difference(pairs.begin(),
+        pairs.end(),
+        pairsBefore.begin(),
+        pairsBefore.end(),
         std::back_inserter(added));
       counts.IntersectingPairs += static_cast<vtkIdType>(added.size());
       for (const auto& pair : added)

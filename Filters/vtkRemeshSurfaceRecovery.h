@@ -28,8 +28,12 @@
  * face's patch (ridge-aware vertex normals: one normal per patch at a vertex
  * on a line). An end whose tangent turns away from the edge by more than
  * twice the other end's is held to twice: a long straight edge next to a
- * finely tessellated fillet stays straight. Corners never move. HostFace, Bary, Kind and Owner of
- * every point stay as they are (they drive data interpolation).
+ * finely tessellated fillet stays straight. And no edge's curve leaves its
+ * chord by more than 4 times the tessellation's own chord error around it
+ * (the sagitta of the narrower face across each inner edge, or of a line
+ * where it turns): a flat face framed by fine fillets stays flat although
+ * the fillets tilt the normals at all its corners. Corners never move. HostFace, Bary, Kind and
+ * Owner of every point stay as they are (they drive data interpolation).
  *
  * Safety: afterwards every triangle with a moved point is checked; one whose
  * normal turned against its normal before the move or against the host face
@@ -65,11 +69,11 @@ public:
   /// What Execute() did.
   struct Counts
   {
-    vtkIdType Moved = 0;        ///< points whose position changed (and stayed changed)
-    vtkIdType Undone = 0;       ///< points whose move was undone by the triangle checks
-    vtkIdType BadTriangles = 0; ///< triangles found flipped or degenerate (before undoing)
+    vtkIdType Moved = 0;             ///< points whose position changed (and stayed changed)
+    vtkIdType Undone = 0;            ///< points whose move was undone by the triangle checks
+    vtkIdType BadTriangles = 0;      ///< triangles found flipped or degenerate (before undoing)
     vtkIdType IntersectingPairs = 0; ///< new intersecting pairs found (before undoing)
-    int Passes = 0;             ///< check-and-undo passes
+    int Passes = 0;                  ///< check-and-undo passes
   };
 
   Mode RecoveryMode = Mode::Quadratic;
@@ -129,6 +133,8 @@ public:
     std::vector<vtkIdType> CornerNormalIds;        ///< 3 per face: its corners' normals
     std::vector<std::vector<double>> LineTangents; ///< per line: 3 per line vertex
     std::vector<vtkIdType> EdgeIndex;              ///< per host edge: its index in its line, or -1
+    std::vector<double> EdgeDeviation;             ///< per host edge: the chord error along it
+    std::vector<std::vector<double>> LineDeviations; ///< per line: chord error per line vertex
   };
 };
 

@@ -76,6 +76,14 @@ flips       recovery rows: triangles whose normal points against the normal
             of the same triangle in the none run of the same file and R (the
             recovery moves points only, so the triangles correspond); "-"
             for none rows or when the connectivity differs.
+ridge s/k   recovery rows: of the output edges that are ridges in the none
+            run (their two triangles meet at more than 30 degrees), the
+            fraction still ridges after the recovery (s) and the fraction
+            whose angle kept at least half its size (k): ridges stay sharp.
+            The recovery moves a ridge off the input's chords onto its
+            recovered curve, so the recall against the input's sharp edges
+            can drop where the input's chords sag more than 0.1 h; s and k
+            measure on the same edges.
 moved/undone  the report's recovery.moved_points / undone_points.
 tri/s       output triangles / (timings_s.prepare + features + lines + mesh + improvement
             + assembly): the filter's throughput, without reading/writing.
@@ -445,6 +453,35 @@ def triangle_normals(surface, triangles):
     return np.cross(q - p, r - p)
 
 
+def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
+    """Of the edges that are ridges before (faces meet at more than `angle`
+    degrees, edges of exactly two faces), the fraction still ridges after
+    and the fraction whose angle kept at least half its size; and their count."""
+    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    faces = np.tile(np.arange(len(triangles)), 3)
+    keys = np.sort(edges, axis=1)
+    order = np.lexsort((keys[:, 1], keys[:, 0]))
+    keys, faces = keys[order], faces[order]
+    same = np.concatenate([[False], (keys[1:] == keys[:-1]).all(axis=1), [False]])
+    # a pair i, i+1 of one edge, and no third face on it
+    first = np.nonzero(same[1:-1] & ~same[:-2] & ~same[2:])[0]
+    a, b = faces[first], faces[first + 1]
+
+    def angles(normals):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            unit = normals / np.linalg.norm(normals, axis=1)[:, None]
+            return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", unit[a], unit[b]), -1.0, 1.0)))
+
+    was, now = angles(before), angles(after)
+    ridge = was > angle
+    if not ridge.any():
+        return {"ridges": 0}
+    now = np.nan_to_num(now[ridge], nan=0.0)
+    was = was[ridge]
+    return {"ridges": int(ridge.sum()), "ridges_sharp": float((now > angle).mean()),
+            "ridges_kept": float((now >= 0.5 * was).mean())}
+
+
 def validate(output_path, ref, h, checker=None, baseline=None):
     """Check the output against the reference; return a dict of results.
 
@@ -500,6 +537,7 @@ def validate(output_path, ref, h, checker=None, baseline=None):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
         result["flips"] = int((dots <= 0.0).sum())
         checks["flipped"] = result["flips"] == 0
+        result.update(ridge_sharpness(triangles, baseline[1], result["normals"]))
     else:
         checks["flipped"] = None
 
@@ -553,6 +591,7 @@ COLUMNS = [  # header, width, row -> text
     ("x_in", 6, lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
     ("rec", 13, lambda r: r.get("recovery", "none")),
     ("flips", 5, lambda r: fmt(r.get("flips"), "%d")),
+    ("ridge s/k", 11, lambda r: "%s/%s" % (fmt(r.get("ridges_sharp"), "%.3f"), fmt(r.get("ridges_kept"), "%.3f"))),
     ("moved/undone", 13, lambda r: "%s/%s" % (fmt(r.get("moved"), "%d"), fmt(r.get("undone"), "%d"))),
     ("tri/s", 8, lambda r: fmt(r.get("triangles_per_s"), "%.0f")),
     ("valid", 10, lambda r: r.get("valid") or "-"),
@@ -788,6 +827,14 @@ def main(argv=None):
               "undone %d" % (mode, len(compared), sum(r["flips"] for r in compared),
                              sum(r.get("moved") or 0 for r in compared),
                              sum(r.get("undone") or 0 for r in compared)))
+        with_ridges = [r for r in compared if r.get("ridges")]
+        if with_ridges:
+            ridges = sum(r["ridges"] for r in with_ridges)
+            print("recovery %s: ridges of the none runs %d, still ridges %.4f, kept half their angle %.4f "
+                  "(worst run %.3f / %.3f)" % (
+                      mode, ridges, sum(r["ridges"] * r["ridges_sharp"] for r in with_ridges) / ridges,
+                      sum(r["ridges"] * r["ridges_kept"] for r in with_ridges) / ridges,
+                      min(r["ridges_sharp"] for r in with_ridges), min(r["ridges_kept"] for r in with_ridges)))
     print("median mean quality (valid runs): %s" % fmt(summary["median_mean_quality_valid"], "%.4f"))
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
 

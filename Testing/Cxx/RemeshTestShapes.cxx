@@ -124,8 +124,8 @@ vtkSmartPointer<vtkPolyData> SliverTube(int n, double length)
   for (int k = 0; k < n; ++k)
   {
     const double phi = 2.0 * M_PI * k / n;
-    coordinates.insert(
-      coordinates.end(), { std::cos(phi), std::sin(phi), 0.0, std::cos(phi), std::sin(phi), length });
+    coordinates.insert(coordinates.end(),
+      { std::cos(phi), std::sin(phi), 0.0, std::cos(phi), std::sin(phi), length });
   }
   for (vtkIdType k = 0; k < n; ++k)
   {
@@ -149,6 +149,28 @@ vtkSmartPointer<vtkPolyData> StripWithFillet()
     coordinates.insert(coordinates.end(), { x, 0.0, z, x, 1.0, z });
   }
   for (vtkIdType k = 0; k <= segments; ++k)
+  {
+    faces.push_back({ 2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1 });
+  }
+  return Make(coordinates, faces);
+}
+
+vtkSmartPointer<vtkPolyData> PlateBetweenFillets()
+{
+  std::vector<double> coordinates;
+  std::vector<std::vector<vtkIdType>> faces;
+  const int segments = 3;
+  // Cross-section from x = -5 - sin(45 deg) to 5 + sin(45 deg), 2 (segments + 1) points.
+  for (int k = -segments; k <= segments + 1; ++k)
+  {
+    const int away = k <= 0 ? -k : k - 1; // facets from the flat part
+    const double phi = 0.25 * M_PI * away / segments;
+    const double side = k <= 0 ? -1.0 : 1.0;
+    const double x = side * (5.0 + std::sin(phi));
+    const double z = std::cos(phi) - 1.0;
+    coordinates.insert(coordinates.end(), { x, 0.0, z, x, 10.0, z });
+  }
+  for (vtkIdType k = 0; k < 2 * segments + 1; ++k)
   {
     faces.push_back({ 2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1 });
   }

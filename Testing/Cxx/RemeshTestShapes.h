@@ -35,6 +35,11 @@ vtkSmartPointer<vtkPolyData> Fold(double angle);
 /// quarter-circle fillet of radius 1 about the line x = 10, z = 1 in 8 facets
 /// that meet at 11.25 degrees (one patch at the default feature angle).
 vtkSmartPointer<vtkPolyData> StripWithFillet();
+/// Open plate y in [0, 10]: flat for x in [-5, 5] (one quad), then at each
+/// end a fillet of radius 1 that turns down by 45 degrees in 3 facets (one
+/// patch at the default feature angle). The fillets tilt the vertex normals
+/// at all four corners of the flat quad, so that its diagonal would bend.
+vtkSmartPointer<vtkPolyData> PlateBetweenFillets();
 /// Open tube of radius 1 and the given length along z, one strip of
 /// triangles from end to end (every face a sliver when length >> 2 pi / n),
 /// as in some exported wing and duct surfaces.

@@ -524,3 +524,29 @@ TEST(RemeshSurfaceRecovery, LongFlatFaceNextToAFineFilletStaysFlat)
     EXPECT_LT(fillet, 0.5 * filletNone) << "mode " << mode;
   }
 }
+
+TEST(RemeshSurfaceRecovery, FlatQuadBetweenFilletsStaysFlat)
+{
+  // All four corners of the flat quad get normals tilted by the fillets
+  // (towards -x at one end, +x at the other), so its diagonal would bend up
+  // like a low arch (measured: 0.32 high without the chord-error limit,
+  // 0.017 with it).
+  // The tessellation's own chord error (the fillet facets' sagitta, 0.017)
+  // holds it down.
+  auto plate = RemeshTestShapes::PlateBetweenFillets();
+  for (int mode : { 2, 3 })
+  {
+    const auto result = Remesh(plate, 0.25, mode);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    double flat = 0.0;
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const double* x = result.Mesh->GetPoint(p);
+      if (std::abs(x[0]) < 4.9)
+      {
+        flat = std::max(flat, std::abs(x[2]));
+      }
+    }
+    EXPECT_LT(flat, 0.05) << "mode " << mode;
+  }
+}
