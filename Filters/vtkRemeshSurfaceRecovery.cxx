@@ -12,20 +12,22 @@
  * gaps.
  *
  * Passes:
- *   1. normals: per host vertex and per patch around it, the normals of that
- *      patch's faces weighted as in N. Max, "Weights for computing vertex
+ *   1. normals: per host vertex and per side around it (the faces around
+ *      the vertex joined across edges that are not on a line: the patches,
+ *      and the two sides of an internal ridge), the normals of that side's
+ *      faces weighted as in N. Max, "Weights for computing vertex
  *      normals from facet normals", J. Graphics Tools 4 (1999): a face's
  *      normal times sin(angle) / (|e1| |e2|), exact for a triangulation whose
  *      vertices lie on a sphere. A vertex on a ridge gets one normal per side;
- *   2. tangents: per line and line vertex, where the line runs between two
- *      patches whose normals there differ by more than 15 degrees, the
+ *   2. tangents: per line and line vertex, where the line's edge there has
+ *      two faces whose sides' normals differ by more than 15 degrees, the
  *      direction n1 x n2 in which their tangent planes meet; else the tangent
  *      d1/|d1|^2 + d2/|d2|^2 of its two line edges (exact for vertices on a
  *      circle), at an open line's end the tangent of the next vertex
  *      reflected about their chord (the circle through the first three);
  *   3. edge tangents: per face corner i and other corner j, T_ij = the edge
  *      d = x_j - x_i projected onto the line tangent at i (a line edge) or
- *      onto the tangent plane of the patch normal at i (any other edge). The
+ *      onto the tangent plane of the side's normal at i (any other edge). The
  *      projection is scaled to the length c / cos^2(a / 2) (c the chord, a
  *      its angle with the tangent), the Hermite derivative that reproduces a
  *      circular arc; the cubic Hermite curve from x_i to x_j with end
@@ -217,7 +219,6 @@ double Shape(const double* a, const double* b, const double* c, double normal[3]
 //------------------------------------------------------------------------------
 vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
-  const vtkRemeshPatches& patches,
   bool circleTangents)
   : Host(host)
   , Features(features)
@@ -226,15 +227,58 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   const vtkIdType numberOfFaces = host.GetNumberOfFaces();
   const vtkIdType numberOfVertices = host.GetNumberOfPoints();
 
-  // 1. Normals per vertex and patch; each face corner names its own.
+  // 1. Normals per vertex and side: the faces around a vertex fall into
+  // sides separated by the line edges there (the patches, and within one
+  // patch the two sides of an internal line); each face corner names its
+  // side's normal.
   this->CornerNormalIds.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
   this->Normals.reserve(3 * static_cast<std::size_t>(numberOfVertices));
-  std::vector<std::pair<vtkIdType, vtkIdType>> slots; // patch, normal id
+  const auto onLine = [&features](vtkIdType e)
+  { return !features.EdgeLine.empty() && features.EdgeLine[e] >= 0; };
+  std::vector<std::pair<vtkIdType, vtkIdType>> slots; // side (its first face), normal id
+  std::vector<vtkIdType> side;                        // per face around v: its side
   for (vtkIdType v = 0; v < numberOfVertices; ++v)
   {
     slots.clear();
     const vtkIdType* faces = host.VertexFaces.GetRow(v);
     const vtkIdType count = host.VertexFaces.GetRowSize(v);
+    // Sides: faces joined across the edges at v that are not on a line
+    // (union-find over the fan; the rows are sorted, so a face is found by
+    // binary search).
+    side.resize(static_cast<std::size_t>(count));
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      side[i] = i;
+    }
+    const auto root = [&side](vtkIdType i)
+    {
+      while (side[i] != i)
+      {
+        i = side[i] = side[side[i]];
+      }
+      return i;
+    };
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const vtkIdType f = faces[i];
+      const vtkIdType* corners = host.Triangles.data() + 3 * f;
+      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
+      for (const vtkIdType e : { host.FaceEdges[3 * f + k], host.FaceEdges[3 * f + (k + 2) % 3] })
+      {
+        if (onLine(e) || host.EdgeFaces.GetRowSize(e) != 2)
+        {
+          continue;
+        }
+        const vtkIdType* two = host.EdgeFaces.GetRow(e);
+        const vtkIdType g = two[0] == f ? two[1] : two[0];
+        const vtkIdType j =
+          static_cast<vtkIdType>(std::lower_bound(faces, faces + count, g) - faces);
+        if (j < count && faces[j] == g)
+        {
+          side[root(i)] = root(j);
+        }
+      }
+    }
     for (vtkIdType i = 0; i < count; ++i)
     {
       const vtkIdType f = faces[i];
@@ -248,12 +292,12 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
       double c[3];
       Cross(e1, e2, c);
       const double weight = Dot(e1, e1) * Dot(e2, e2);
-      const vtkIdType patch = patches.FacePatch[f];
+      const vtkIdType mine = root(i);
       auto it = std::find_if(
-        slots.begin(), slots.end(), [patch](const auto& slot) { return slot.first == patch; });
+        slots.begin(), slots.end(), [mine](const auto& slot) { return slot.first == mine; });
       if (it == slots.end())
       {
-        slots.emplace_back(patch, static_cast<vtkIdType>(this->Normals.size() / 3));
+        slots.emplace_back(mine, static_cast<vtkIdType>(this->Normals.size() / 3));
         this->Normals.insert(this->Normals.end(), 3, 0.0);
         it = slots.end() - 1;
       }
@@ -285,44 +329,40 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   }
 
   // 2. Line tangents, and where each line edge sits in its line. On a line
-  // between two patches whose normals differ enough, the tangent is where
-  // the two tangent planes meet (n1 x n2): from the surfaces, not from the
-  // chords, so a straight segment that meets an arc stays straight.
+  // edge of two faces (between two patches, or an internal ridge) whose
+  // sides' normals differ enough, the tangent at each end is where the two
+  // tangent planes meet (n1 x n2): from the surfaces, not from the chords,
+  // so a straight segment that meets an arc stays straight.
   this->LineTangents = ::LineTangents(host, features);
   const double minimumSine = std::sin(15.0 * 3.14159265358979323846 / 180.0);
   for (std::size_t l = 0; l < features.Lines.size(); ++l)
   {
     const auto& line = features.Lines[l];
-    if (line.Patches.size() != 2 || line.Internal)
+    if (line.Edges.empty())
     {
       continue;
     }
     for (std::size_t i = 0; i < line.Vertices.size(); ++i)
     {
-      const double* sides[2] = { nullptr, nullptr };
-      const vtkIdType v = line.Vertices[i];
-      const vtkIdType* faces = host.VertexFaces.GetRow(v);
-      for (vtkIdType j = 0; j < host.VertexFaces.GetRowSize(v); ++j)
+      // The line's edge from this vertex (the last vertex: the one before).
+      const vtkIdType e = line.Edges[std::min(i, line.Edges.size() - 1)];
+      if (host.EdgeFaces.GetRowSize(e) != 2)
       {
-        const vtkIdType f = faces[j];
-        const int side = patches.FacePatch[f] == line.Patches[0]
-                           ? 0
-                           : (patches.FacePatch[f] == line.Patches[1] ? 1 : -1);
-        if (side >= 0 && !sides[side])
-        {
-          const vtkIdType* corners = host.Triangles.data() + 3 * f;
-          sides[side] = this->CornerNormal(f, corners[0] == v ? 0 : (corners[1] == v ? 1 : 2));
-        }
+        continue; // a boundary or non-manifold edge: the chords' tangent
+      }
+      const vtkIdType v = line.Vertices[i];
+      const vtkIdType* two = host.EdgeFaces.GetRow(e);
+      const double* sides[2];
+      for (int j = 0; j < 2; ++j)
+      {
+        const vtkIdType* corners = host.Triangles.data() + 3 * two[j];
+        sides[j] = this->CornerNormal(two[j], corners[0] == v ? 0 : (corners[1] == v ? 1 : 2));
       }
       double meet[3];
-      if (!sides[0] || !sides[1])
-      {
-        continue;
-      }
       Cross(sides[0], sides[1], meet);
       if (std::sqrt(Dot(meet, meet)) < minimumSine || !Normalize(meet))
       {
-        continue; // (nearly) tangent patches: keep the tangent of the chords
+        continue; // (nearly) tangent sides: keep the tangent of the chords
       }
       double* t = this->LineTangents[l].data() + 3 * i;
       const double sign = Dot(meet, t) < 0.0 ? -1.0 : 1.0;
@@ -649,7 +689,7 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
 
   if (this->RecoveryMode == Mode::Quadratic || this->RecoveryMode == Mode::Cubic)
   {
-    const Surface surface(host, features, patches, this->CircleTangents);
+    const Surface surface(host, features, this->CircleTangents);
     for (vtkIdType p = 0; p < n; ++p)
     {
       if (points.Kind[p] == vtkRemeshPointKind::Corner)

@@ -22,12 +22,12 @@
  *
  * Edge tangents: on a feature-line edge, the projection of the edge onto the
  * line's tangent at its end (so line points follow a 1D Hermite curve of the
- * line, shared by both patches, and ridges stay sharp; between two patches
- * the line tangent is where their tangent planes meet); on any other edge the
+ * line, shared by both sides, and ridges stay sharp; between two sides the
+ * line tangent is where their tangent planes meet); on any other edge the
  * projection of the edge onto the tangent plane of the end's normal on this
- * face's patch (ridge-aware vertex normals: one normal per patch at a vertex
- * on a line). An end whose tangent turns away from the edge by more than
- * twice the other end's is held to twice: a long straight edge next to a
+ * face's side (ridge-aware vertex normals: at a vertex on lines, one normal
+ * per side of them, also on the two sides of an internal ridge). An end whose tangent turns away
+ * from the edge by more than twice the other end's is held to twice: a long straight edge next to a
  * finely tessellated fillet stays straight. And no edge's curve leaves its
  * chord by more than 4 times the tessellation's own chord error around it
  * (the sagitta of the narrower face across each inner edge, or of a line
@@ -98,19 +98,20 @@ public:
 
   /// The recovered surface of Quadratic / Cubic on its own. Keeps references
   /// to `host` and `features`, which must outlive it. Memory: one normal per
-  /// host vertex and patch around it, one id per face corner; the edge
-  /// tangents are computed when evaluated.
+  /// host vertex and side around it (sides are separated by line edges: the
+  /// patches, and the two sides of an internal line), one id per face
+  /// corner, one chord error per host edge; the edge tangents are computed
+  /// when evaluated.
   class Surface
   {
   public:
     Surface(const vtkRemeshHostSurface& host,
       const vtkRemeshFeatures& features,
-      const vtkRemeshPatches& patches,
       bool circleTangents = true);
     /// The point at barycentric coordinates `bary` of host face `face`.
     void EvaluateQuadratic(vtkIdType face, const double bary[3], double x[3]) const;
     void EvaluateCubic(vtkIdType face, const double bary[3], double x[3]) const;
-    /// The unit normal of `face`'s patch at its corner k (0..2).
+    /// The unit normal of `face`'s side at its corner k (0..2).
     const double* CornerNormal(vtkIdType face, int k) const
     {
       return this->Normals.data() + 3 * this->CornerNormalIds[3 * face + k];
@@ -129,7 +130,7 @@ public:
     const vtkRemeshHostSurface& Host;
     const vtkRemeshFeatures& Features;
     bool CircleTangents;
-    std::vector<double> Normals;                   ///< 3 per (vertex, patch), unit
+    std::vector<double> Normals;                   ///< 3 per (vertex, side), unit
     std::vector<vtkIdType> CornerNormalIds;        ///< 3 per face: its corners' normals
     std::vector<std::vector<double>> LineTangents; ///< per line: 3 per line vertex
     std::vector<vtkIdType> EdgeIndex;              ///< per host edge: its index in its line, or -1

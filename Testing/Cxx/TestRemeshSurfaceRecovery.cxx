@@ -254,7 +254,7 @@ TEST(RemeshSurfaceRecovery, RecoveredSurfaceIsWatertightAndInterpolatesTheHost)
   vtkRemeshFeatureDetection detection;
   detection.FeatureAngle = 60.0;
   const auto stages = RemeshTestStages::Run(sphere, detection);
-  const vtkRemeshSurfaceRecovery::Surface surface(stages.Host, stages.Features, stages.Patches);
+  const vtkRemeshSurfaceRecovery::Surface surface(stages.Host, stages.Features);
   const auto& host = stages.Host;
   double largestGap = 0.0, largestCornerError = 0.0;
   for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
