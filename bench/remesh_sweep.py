@@ -68,6 +68,12 @@ recall      fraction of points sampled every 0.05 h along the input's sharp
             output (found the same way); "-" when the input has none.
 prec        the reverse: output sharp-edge samples within 0.1 h of an input
             sharp edge.
+rec+s, prec+s  the same within 0.1 h plus the sagitta l t / 8 of the input's
+            sharp edge (l its length, t the angle by which the input's
+            sharp-edge polyline turns at its ends): the input's polygon
+            samples the true ridge only to within that, and a recovery that
+            puts the ridge on a smooth curve through the polygon's vertices
+            moves it off the chords by up to about that.
 x           intersecting triangle pairs of the output (dsr-check-intersections:
             pairs of triangles that meet other than along their shared vertex
             or edge, including touching and coplanar folds; degenerate
@@ -126,6 +132,7 @@ report and all check results) and the summary.
 import argparse
 import hashlib
 import json
+import math
 import os
 import re
 import shutil
@@ -361,16 +368,19 @@ def locator_of(surface):
     return locator
 
 
-def distances_to(locator, xyz):
-    """Distance of every row of xyz to the cells of a locator."""
+def distances_to(locator, xyz, cells=False):
+    """Distance of every row of xyz to the cells of a locator (and, with
+    cells, the id of the closest cell of each)."""
     closest = [0.0, 0.0, 0.0]
     cell, sub, dist2 = reference(0), reference(0), reference(0.0)
     out = np.empty(len(xyz))
+    ids = np.empty(len(xyz), dtype=np.int64)
     find = locator.FindClosestPoint
     for i, point in enumerate(xyz.tolist()):
         find(point, closest, cell, sub, dist2)
         out[i] = float(dist2)
-    return np.sqrt(out)
+        ids[i] = int(cell)
+    return (np.sqrt(out), ids) if cells else np.sqrt(out)
 
 
 def sharp_edges(surface, angle=FEATURE_ANGLE):
@@ -387,20 +397,56 @@ def sharp_edges(surface, angle=FEATURE_ANGLE):
     return edges.GetOutput()
 
 
-def sample_edges(lines, step, limit=MAX_SAMPLES):
-    """Points every `step` along the line cells of `lines` (ends included)."""
+def sample_edges(lines, step, limit=MAX_SAMPLES, segments=False):
+    """Points every `step` along the line cells of `lines` (ends included);
+    with segments, also the cell each point is on."""
     if lines.GetNumberOfCells() == 0:
-        return np.zeros((0, 3))
+        return (np.zeros((0, 3)), np.zeros(0, dtype=np.int64)) if segments else np.zeros((0, 3))
     xyz = vtk_to_numpy(lines.GetPoints().GetData()).astype(np.float64)
     ids = vtk_to_numpy(lines.GetLines().GetData()).reshape(-1, 3)[:, 1:]
     a, b = xyz[ids[:, 0]], xyz[ids[:, 1]]
     length = np.linalg.norm(b - a, axis=1)
     counts = np.maximum(1, np.ceil(length / step).astype(int))
-    samples = [a[i] + (b[i] - a[i]) * (k / counts[i]) for i in range(len(ids)) for k in range(counts[i])]
-    samples = np.array(samples)
+    samples = np.array([a[i] + (b[i] - a[i]) * (k / counts[i])
+                        for i in range(len(ids)) for k in range(counts[i])])
+    owners = np.repeat(np.arange(len(ids)), counts)
     if len(samples) > limit:
-        samples = samples[np.linspace(0, len(samples) - 1, limit).astype(int)]
-    return samples
+        keep = np.linspace(0, len(samples) - 1, limit).astype(int)
+        samples, owners = samples[keep], owners[keep]
+    return (samples, owners) if segments else samples
+
+
+def edge_sagittas(lines):
+    """Per line cell of `lines` (2-point segments): l t / 8, l its length and
+    t the larger angle (radians) by which the polyline turns at its ends
+    (where exactly two segments meet): the sagitta of a circular arc through
+    the polyline, how far the curve that the segments sample may lie from
+    them."""
+    count = lines.GetNumberOfCells()
+    if count == 0:
+        return np.zeros(0)
+    xyz = vtk_to_numpy(lines.GetPoints().GetData()).astype(np.float64)
+    ids = vtk_to_numpy(lines.GetLines().GetData()).reshape(-1, 3)[:, 1:]
+    d = xyz[ids[:, 1]] - xyz[ids[:, 0]]
+    length = np.linalg.norm(d, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = np.nan_to_num(d / length[:, None])
+    users = {}
+    for segment, (p, q) in enumerate(ids.tolist()):
+        users.setdefault(p, []).append(segment)
+        users.setdefault(q, []).append(segment)
+    turn = np.zeros(count)
+    for point, segments in users.items():
+        if len(segments) != 2:
+            continue
+        s, t = segments
+        # directions through the point: s arrives or leaves, so compare as lines
+        u = unit[s] if ids[s][1] == point else -unit[s]
+        v = unit[t] if ids[t][0] == point else -unit[t]
+        angle = math.acos(max(-1.0, min(1.0, float(np.dot(u, v)))))
+        turn[s] = max(turn[s], angle)
+        turn[t] = max(turn[t], angle)
+    return length * turn / 8.0
 
 
 def fidelity(surface, ref, h):
@@ -425,6 +471,18 @@ def fidelity(surface, ref, h):
         result["feature_recall"] = fraction_near(ref_samples, out_edges)
     if len(out_samples):
         result["feature_precision"] = fraction_near(out_samples, ref_edges)
+    # The same with 0.1 h plus the sagitta of the input's sharp edge: the
+    # input's polygon samples its true ridge only to within that, and a
+    # recovery that puts the ridge on a curve through the polygon's vertices
+    # moves it off the chords by up to it.
+    sagitta = edge_sagittas(ref_edges)
+    if len(ref_samples) and out_edges.GetNumberOfCells():
+        samples, owners = sample_edges(ref_edges, 0.05 * h, segments=True)
+        near = distances_to(locator_of(out_edges), samples) <= 0.1 * h + sagitta[owners]
+        result["feature_recall_chord"] = float(near.mean())
+    if len(out_samples) and ref_edges.GetNumberOfCells():
+        distance, cells = distances_to(locator_of(ref_edges), out_samples, cells=True)
+        result["feature_precision_chord"] = float((distance <= 0.1 * h + sagitta[cells]).mean())
     return result
 
 
@@ -587,6 +645,8 @@ COLUMNS = [  # header, width, row -> text
     ("dback/h", 8, lambda r: fmt(r.get("dback_max_h"), "%.3g")),
     ("recall", 6, lambda r: fmt(r.get("feature_recall"), "%.3f")),
     ("prec", 6, lambda r: fmt(r.get("feature_precision"), "%.3f")),
+    ("rec+s", 6, lambda r: fmt(r.get("feature_recall_chord"), "%.3f")),
+    ("prec+s", 6, lambda r: fmt(r.get("feature_precision_chord"), "%.3f")),
     ("x", 6, lambda r: fmt(r.get("intersecting_pairs"), "%d")),
     ("x_in", 6, lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
     ("rec", 13, lambda r: r.get("recovery", "none")),
