@@ -361,6 +361,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   std::vector<char> prunedLines;
   const vtkIdType pruned = vtkRemeshLinePruning().Execute(
     host, stages.Features, this->DanglingLineLength * h, patches, prunedLines);
+  for (vtkIdType& line : stages.Features.EdgeLine)
+  {
+    line = line >= 0 && prunedLines[line] ? -1 : line; // inner edges from now on
+  }
 
   // 2. Lines first: their points are shared by the patches on both sides.
   timer->StartTimer();
