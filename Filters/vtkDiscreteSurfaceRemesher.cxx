@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshAssembly.h"
+#include "vtkRemeshCornerInsertion.h"
 #include "vtkRemeshFeatureStages.h"
 #include "vtkRemeshFidelity.h"
 #include "vtkRemeshHostLocator.h"
@@ -128,12 +129,13 @@ std::vector<std::array<vtkIdType, 2>> PatchFront(
 
 // Whether the patch holds a pinch corner (parts touching at a point) on none
 // of its lines: a point the front cannot take.
-bool HoldsIsolatedCorner(const vtkRemeshHostSurface& host,
+std::vector<vtkIdType> IsolatedCorners(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
   const vtkRemeshPatches& patches,
   const vtkRemeshLinePoints& linePoints,
   vtkIdType patch)
 {
+  std::vector<vtkIdType> isolated;
   for (const vtkIdType vertex : linePoints.PinchCorners)
   {
     const vtkIdType* faces = host.VertexFaces.GetRow(vertex);
@@ -152,12 +154,12 @@ bool HoldsIsolatedCorner(const vtkRemeshHostSurface& host,
         onLoop = onLoop || line.Vertices.front() == vertex || line.Vertices.back() == vertex;
       }
     }
-    if (!onLoop)
+    if (!onLoop && linePoints.CornerPoint[vertex] >= 0)
     {
-      return true;
+      isolated.push_back(linePoints.CornerPoint[vertex]);
     }
   }
-  return false;
+  return isolated;
 }
 
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the
@@ -226,7 +228,9 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     return remesher.Execute(
       locator, host, features, patches, linePoints, size, front, points, triangles, localCounts);
   };
-  if (HoldsIsolatedCorner(host, features, patches, linePoints, patch))
+  const std::vector<vtkIdType> isolated =
+    IsolatedCorners(host, features, patches, linePoints, patch);
+  if (!isolated.empty())
   {
     const vtkRemeshStatus kept = local();
     if (kept.Ok)
@@ -235,6 +239,15 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     }
     restart();
     const vtkRemeshStatus advanced = advance();
+    if (advanced.Ok)
+    {
+      // The corners the front cannot see go into its triangles.
+      const vtkIdType inserted =
+        vtkRemeshCornerInsertion::Execute(points, isolated, first, triangles);
+      warning = "meshing it from its host faces to keep a corner on none of its lines failed (" +
+        kept.Message + "); the front meshed it and " + std::to_string(inserted) + " of " +
+        std::to_string(isolated.size()) + " such corner(s) were put into its triangles";
+    }
     return advanced.Ok ? advanced
                        : vtkRemeshStatus{ false,
                            "meshing it from its host faces to keep a corner on none of its "
