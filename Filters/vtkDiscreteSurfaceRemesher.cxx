@@ -405,6 +405,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     patchLocators.push_back(locators.back().get());
     vtkRemeshHostLocator& locator = *locators.back();
     locator.WalkAcceptance = 0.5 * h;
+    locator.EdgeLine = &stages.Features.EdgeLine;
     std::string warning;
     const vtkRemeshStatus result =
       MeshPatch(locator, host, stages.Features, patches, linePoints, size, patchEuler[patch],

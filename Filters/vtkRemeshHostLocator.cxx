@@ -60,41 +60,148 @@ const double* vtkRemeshHostLocator::FaceNormal(vtkIdType face) const
 }
 
 //------------------------------------------------------------------------------
+void vtkRemeshHostLocator::BuildNormals()
+{
+  this->VertexSlot.assign(this->Host.GetNumberOfPoints(), -1);
+  vtkIdType slots = 0;
+  for (vtkIdType f : this->Faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkIdType& slot = this->VertexSlot[this->Host.Triangles[3 * f + k]];
+      slot = slot < 0 ? slots++ : slot;
+    }
+  }
+  // Vertices on an internal line of the patch: their faces fall into sides,
+  // joined across the edges at the vertex that are not on a line.
+  const auto inPatch = [this](vtkIdType f) { return this->FacePatch[f] == this->Patch; };
+  const auto onLine = [this](vtkIdType e) { return (*this->EdgeLine)[e] >= 0; };
+  std::vector<vtkIdType> split;
+  if (this->EdgeLine && !this->EdgeLine->empty())
+  {
+    for (vtkIdType f : this->Faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType e = this->Host.FaceEdges[3 * f + k];
+        if (onLine(e) && this->Host.EdgeFaces.GetRowSize(e) == 2 &&
+            inPatch(this->Host.EdgeFaces.GetRow(e)[0]) &&
+            inPatch(this->Host.EdgeFaces.GetRow(e)[1]))
+        {
+          split.push_back(this->Host.Edges[e][0]);
+          split.push_back(this->Host.Edges[e][1]);
+        }
+      }
+    }
+    std::sort(split.begin(), split.end());
+    split.erase(std::unique(split.begin(), split.end()), split.end());
+  }
+  std::vector<vtkIdType> fan, side;
+  for (const vtkIdType v : split)
+  {
+    fan.clear();
+    const vtkIdType* faces = this->Host.VertexFaces.GetRow(v);
+    for (vtkIdType i = 0; i < this->Host.VertexFaces.GetRowSize(v); ++i)
+    {
+      if (inPatch(faces[i]))
+      {
+        fan.push_back(faces[i]);
+      }
+    }
+    side.resize(fan.size());
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      side[i] = static_cast<vtkIdType>(i);
+    }
+    const auto root = [&side](vtkIdType i)
+    {
+      while (side[i] != i)
+      {
+        i = side[i] = side[side[i]];
+      }
+      return i;
+    };
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      const vtkIdType f = fan[i];
+      const vtkIdType* corners = this->Host.Triangles.data() + 3 * f;
+      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
+      for (const vtkIdType e :
+        { this->Host.FaceEdges[3 * f + k], this->Host.FaceEdges[3 * f + (k + 2) % 3] })
+      {
+        if (onLine(e) || this->Host.EdgeFaces.GetRowSize(e) != 2)
+        {
+          continue;
+        }
+        const vtkIdType* two = this->Host.EdgeFaces.GetRow(e);
+        const vtkIdType g = two[0] == f ? two[1] : two[0];
+        const auto at = std::lower_bound(fan.begin(), fan.end(), g);
+        if (at != fan.end() && *at == g)
+        {
+          side[root(static_cast<vtkIdType>(i))] = root(static_cast<vtkIdType>(at - fan.begin()));
+        }
+      }
+    }
+    // The first side keeps the vertex's slot; each other side gets its own.
+    std::vector<std::pair<vtkIdType, vtkIdType>> sides; // root, slot
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      const vtkIdType r = root(static_cast<vtkIdType>(i));
+      auto it = std::find_if(
+        sides.begin(), sides.end(), [r](const auto& entry) { return entry.first == r; });
+      if (it == sides.end())
+      {
+        sides.emplace_back(r, sides.empty() ? this->VertexSlot[v] : slots++);
+        it = sides.end() - 1;
+      }
+      const vtkIdType* corners = this->Host.Triangles.data() + 3 * fan[i];
+      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
+      auto inserted = this->CornerSlots.emplace(fan[i], std::array<vtkIdType, 3>{ { -1, -1, -1 } });
+      inserted.first->second[k] = it->second;
+    }
+  }
+  this->VertexNormals.assign(3 * static_cast<std::size_t>(slots), 0.0);
+  for (vtkIdType f : this->Faces)
+  {
+    const double* n = this->Host.GetFaceNormal(f);
+    const double area = this->Host.FaceAreas[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      double* v = this->VertexNormals.data() + 3 * this->Slot(f, k);
+      for (int c = 0; c < 3; ++c)
+      {
+        v[c] += area * n[c];
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshHostLocator::Slot(vtkIdType face, int k) const
+{
+  if (!this->CornerSlots.empty())
+  {
+    const auto it = this->CornerSlots.find(face);
+    if (it != this->CornerSlots.end() && it->second[k] >= 0)
+    {
+      return it->second[k];
+    }
+  }
+  return this->VertexSlot[this->Host.Triangles[3 * face + k]];
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::Normal(vtkIdType face, const double bary[3], double normal[3])
 {
   if (this->VertexSlot.empty())
   {
-    this->VertexSlot.assign(this->Host.GetNumberOfPoints(), -1);
-    vtkIdType slots = 0;
-    for (vtkIdType f : this->Faces)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        vtkIdType& slot = this->VertexSlot[this->Host.Triangles[3 * f + k]];
-        slot = slot < 0 ? slots++ : slot;
-      }
-    }
-    this->VertexNormals.assign(3 * static_cast<std::size_t>(slots), 0.0);
-    for (vtkIdType f : this->Faces)
-    {
-      const double* n = this->Host.GetFaceNormal(f);
-      const double area = this->Host.FaceAreas[f];
-      for (int k = 0; k < 3; ++k)
-      {
-        double* v =
-          this->VertexNormals.data() + 3 * this->VertexSlot[this->Host.Triangles[3 * f + k]];
-        for (int c = 0; c < 3; ++c)
-        {
-          v[c] += area * n[c];
-        }
-      }
-    }
+    this->BuildNormals();
   }
   const double* own = this->Host.GetFaceNormal(face);
   double sum[3] = { 0, 0, 0 };
   for (int k = 0; k < 3; ++k)
   {
-    const vtkIdType slot = this->VertexSlot[this->Host.Triangles[3 * face + k]];
+    const vtkIdType slot = this->Slot(face, k);
     if (slot < 0)
     {
       continue; // a face of another patch (should not happen)

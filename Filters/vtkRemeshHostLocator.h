@@ -26,7 +26,9 @@
 #include "vtkRemeshTypes.h"                          // for vtkIdType
 #include "vtkSmartPointer.h"                         // for the octree
 
-#include <vector> // for std::vector
+#include <array>         // for std::array
+#include <unordered_map> // for std::unordered_map
+#include <vector>        // for std::vector
 
 class vtkCellLocator;
 class vtkGenericCell;
@@ -83,7 +85,15 @@ public:
   /// area-weighted vertex normals of this patch's faces only (so a ridge
   /// point gets the normal of this side), interpolated and normalised. Far
   /// less noisy than single face normals on scans and sliver tessellations.
+  /// With `EdgeLine`, a vertex on an internal line of the patch has one
+  /// normal per side of it (the faces around it joined across edges that are
+  /// not on a line), so the two sides of an internal ridge or of a thin
+  /// part's edge keep their own.
   void Normal(vtkIdType face, const double bary[3], double normal[3]);
+
+  /// The line of each host edge or -1 (vtkRemeshFeatures::EdgeLine), or
+  /// null; read when the normals are first built.
+  const std::vector<vtkIdType>* EdgeLine = nullptr;
 
   /// The point at barycentric coordinates `bary` of `face`.
   void Evaluate(vtkIdType face, const double bary[3], double x[3]) const;
@@ -110,6 +120,11 @@ private:
   std::vector<vtkIdType> Faces;      ///< the patch's host faces (octree cell -> host face)
   std::vector<double> VertexNormals; ///< 3 per patch vertex, built on first use
   std::vector<vtkIdType> VertexSlot; ///< host vertex -> patch vertex (or -1)
+  /// Faces at a vertex with more than one side: the normal slot per corner
+  /// (-1: the vertex's own slot).
+  std::unordered_map<vtkIdType, std::array<vtkIdType, 3>> CornerSlots;
+  void BuildNormals();
+  vtkIdType Slot(vtkIdType face, int k) const; ///< normal slot of a face corner
   vtkSmartPointer<vtkPoints> Points;
   vtkSmartPointer<vtkCellLocator> Octree;
   /// Scratch cell of the octree queries, made with the octree: a

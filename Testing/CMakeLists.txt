@@ -20,6 +20,7 @@ set(test_sources
   Cxx/TestRemeshCornerInsertion.cxx
   Cxx/TestRemeshEdgeSet.cxx
   Cxx/TestRemeshFeatureDetection.cxx
+  Cxx/TestRemeshHostLocator.cxx
   Cxx/TestRemeshHostPreparation.cxx
   Cxx/TestRemeshHostSurface.cxx
   Cxx/TestRemeshLineSmoothing.cxx

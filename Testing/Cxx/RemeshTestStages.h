@@ -75,6 +75,7 @@ inline std::unique_ptr<LocalMesh> MeshLocally(vtkPolyData* input, double h)
     meshed->Locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch));
     vtkRemeshHostLocator& locator = *meshed->Locators.back();
     locator.WalkAcceptance = 0.5 * h;
+    locator.EdgeLine = &meshed->Stages.Features.EdgeLine;
     std::vector<std::array<vtkIdType, 2>> front;
     for (const auto& loop : patches.Loops[patch])
     {
