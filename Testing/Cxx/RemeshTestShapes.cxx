@@ -177,6 +177,33 @@ vtkSmartPointer<vtkPolyData> PlateBetweenFillets()
   return Make(coordinates, faces);
 }
 
+vtkSmartPointer<vtkPolyData> CreasedPlate()
+{
+  const int n = 40;
+  std::vector<double> coordinates;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+      const double fade = std::min(1.0, std::max(0.0, (0.8 - std::abs(y)) / 0.3));
+      coordinates.insert(
+        coordinates.end(), { x, y, 2.0 * (x * x + y * y) + 0.6 * std::abs(x) * fade });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> faces;
+  for (vtkIdType j = 0; j < n; ++j)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      faces.push_back({ a, b, c });
+      faces.push_back({ a, c, d });
+    }
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> Fold(double angle)
 {
   const double a = (180.0 - angle) * M_PI / 180.0;

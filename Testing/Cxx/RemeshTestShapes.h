@@ -40,6 +40,12 @@ vtkSmartPointer<vtkPolyData> StripWithFillet();
 /// patch at the default feature angle). The fillets tilt the vertex normals
 /// at all four corners of the flat quad, so that its diagonal would bend.
 vtkSmartPointer<vtkPolyData> PlateBetweenFillets();
+/// Open curved plate z = 2 (x^2 + y^2) + 0.6 |x| w(y) over [-1, 1]^2 (a
+/// 40 x 40 grid, split into triangles): a crease along x = 0 whose sides
+/// meet at 62 degrees for |y| < 0.5 and that fades out by |y| = 0.8, so
+/// that at the default feature angle it is an internal line of the one
+/// patch.
+vtkSmartPointer<vtkPolyData> CreasedPlate();
 /// Open tube of radius 1 and the given length along z, one strip of
 /// triangles from end to end (every face a sliver when length >> 2 pi / n),
 /// as in some exported wing and duct surfaces.

@@ -10,8 +10,10 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
 #include <gtest/gtest.h>
@@ -548,5 +550,85 @@ TEST(RemeshSurfaceRecovery, FlatQuadBetweenFilletsStaysFlat)
       }
     }
     EXPECT_LT(flat, 0.05) << "mode " << mode;
+  }
+}
+
+TEST(RemeshSurfaceRecovery, InternalRidgeStaysACrease)
+{
+  // The plate's crease is an internal line of its one patch: each side of
+  // it keeps its own normal, so the recovered sides meet at an angle at
+  // least the crease's own (62 degrees; the triangles on the crease make
+  // more, 69, since each spans a stretch of the curved side). Measured: 48
+  // without recovery (on the facets), 47 when both sides of the line shared
+  // one normal.
+  auto plate = RemeshTestShapes::CreasedPlate();
+  // Smallest angle between the normals of the two triangles on an edge of
+  // the crease where it is full (x = 0, |y| < 0.4).
+  auto crease = [](vtkPolyData* mesh)
+  {
+    mesh->BuildLinks();
+    double smallest = 180.0;
+    auto normal = [mesh](vtkIdType cell, double n[3])
+    {
+      vtkIdType count;
+      const vtkIdType* ids;
+      mesh->GetCellPoints(cell, count, ids);
+      double a[3], b[3], c[3];
+      mesh->GetPoint(ids[0], a);
+      mesh->GetPoint(ids[1], b);
+      mesh->GetPoint(ids[2], c);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      n[0] = u[1] * v[2] - u[2] * v[1];
+      n[1] = u[2] * v[0] - u[0] * v[2];
+      n[2] = u[0] * v[1] - u[1] * v[0];
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        n[k] /= length;
+      }
+    };
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType count;
+      const vtkIdType* ids;
+      mesh->GetCellPoints(c, count, ids);
+      for (int k = 0; k < 3; ++k)
+      {
+        double p[3], q[3];
+        mesh->GetPoint(ids[k], p);
+        mesh->GetPoint(ids[(k + 1) % 3], q);
+        if (std::abs(p[0]) > 1e-6 || std::abs(q[0]) > 1e-6 || std::abs(p[1]) > 0.4 ||
+            std::abs(q[1]) > 0.4)
+        {
+          continue;
+        }
+        vtkNew<vtkIdList> cells;
+        mesh->GetCellEdgeNeighbors(c, ids[k], ids[(k + 1) % 3], cells);
+        if (cells->GetNumberOfIds() != 1)
+        {
+          continue;
+        }
+        double n1[3], n2[3];
+        normal(c, n1);
+        normal(cells->GetId(0), n2);
+        const double cosine = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+        smallest =
+          std::min(smallest, std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / M_PI);
+      }
+    }
+    return smallest;
+  };
+  const auto none = Remesh(plate, 0.1, 0);
+  ASSERT_EQ(none.Errors, 0) << none.Message;
+  const double facets = crease(none.Mesh);
+  EXPECT_GT(facets, 40.0);
+  for (int mode : { 2, 3 })
+  {
+    const auto result = Remesh(plate, 0.1, mode);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    const double kept = crease(result.Mesh);
+    EXPECT_GT(kept, 60.0) << "mode " << mode;
+    EXPECT_GT(kept, facets) << "mode " << mode;
   }
 }
