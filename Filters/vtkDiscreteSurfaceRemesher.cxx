@@ -13,6 +13,7 @@
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshAssembly.h"
 #include "vtkRemeshCornerInsertion.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshFeatureStages.h"
 #include "vtkRemeshFidelity.h"
 #include "vtkRemeshHostLocator.h"
@@ -181,6 +182,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   vtkRemeshAdvancingFront::Counts& frontCounts,
   vtkRemeshLocalRemesher::Counts& localCounts,
   vtkIdType& retries,
+  const vtkRemeshEdgeSet& taken,
   std::string& warning)
 {
   warning.clear();
@@ -211,6 +213,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.MinimumAngle = minimumAngle * angleScale[attempt];
       advancing.Patch = patch;
       advancing.ExpectedEulerCharacteristic = euler;
+      advancing.TakenEdges = &taken;
       result = advancing.Execute(locator, attemptSize, front, points, triangles, frontCounts);
       if (result.Ok)
       {
@@ -268,6 +271,33 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   }
   return { false,
     advanced.Message + "; meshing it from its host faces failed too: " + kept.Message };
+}
+
+// The edges of the triangles from `first` on that join two boundary points
+// (line points, corners) and are no line edge: inner edges of that patch.
+void TakeInnerEdges(const vtkRemeshMeshPoints& points,
+  const vtkRemeshEdgeSet& lineEdges,
+  const std::vector<vtkIdType>& triangles,
+  std::size_t first,
+  vtkRemeshEdgeSet& taken)
+{
+  for (std::size_t t = first; t < triangles.size() / 3; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      if (points.Kind[a] == vtkRemeshPointKind::Interior ||
+        points.Kind[b] == vtkRemeshPointKind::Interior)
+      {
+        continue;
+      }
+      const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(a, b);
+      if (!lineEdges.Contains(key))
+      {
+        taken.Insert(key);
+      }
+    }
+  }
 }
 
 // Field data of the surface recovery and of the fidelity measurement.
@@ -396,6 +426,16 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshAdvancingFront::Counts frontCounts;
   vtkIdType patchRetries = 0;
   vtkRemeshLocalRemesher::Counts localCounts;
+  // Edges between boundary points that a meshed patch uses inside itself;
+  // the patches after it may not (see vtkRemeshAdvancingFront::TakenEdges).
+  vtkRemeshEdgeSet lineEdges, takenEdges;
+  for (const auto& line : linePoints.Points)
+  {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      lineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(line[i], line[i + 1]));
+    }
+  }
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
   const std::vector<long> patchEuler = PatchEulerCharacteristics(host, patches);
@@ -407,9 +447,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     locator.WalkAcceptance = 0.5 * h;
     locator.EdgeLine = &stages.Features.EdgeLine;
     std::string warning;
-    const vtkRemeshStatus result =
-      MeshPatch(locator, host, stages.Features, patches, linePoints, size, patchEuler[patch],
-        this->MinimumAngle, points, triangles, frontCounts, localCounts, patchRetries, warning);
+    const std::size_t patchFirst = triangles.size() / 3;
+    const vtkRemeshStatus result = MeshPatch(locator, host, stages.Features, patches, linePoints,
+      size, patchEuler[patch], this->MinimumAngle, points, triangles, frontCounts, localCounts,
+      patchRetries, takenEdges, warning);
     if (!warning.empty())
     {
       vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
@@ -422,6 +463,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       return 0;
     }
     trianglePatch.resize(triangles.size() / 3, patch);
+    TakeInnerEdges(points, lineEdges, triangles, patchFirst, takenEdges);
     if (this->ReportProgress(0.15 + 0.7 * (patch + 1.0) / patches.NumberOfPatches))
     {
       return 1;

@@ -14,15 +14,19 @@
  *   F6  desired size h(m), radius r = clamp(h, 0.55 L, 2 L), ideal point
  *       p = m + d sqrt(r^2 - L^2 / 4), projected onto the patch;
  *   F7  candidates: front points within 1.5-3 r of p that lie on the left of
- *       the side, whose normal is within the angle of visibility of n and that
- *       are near the tangent plane; the close ones before the new point;
+ *       the side, whose normal is within the angle of visibility of n (a line
+ *       point, with a normal per side: unless every host face touching it
+ *       turns more than 120 degrees from n, as across a thin part's sharp
+ *       edge) and that are near the tangent plane; the close ones before
+ *       the new point;
  *   F8  a candidate c is accepted if the triangle (a, b, c) faces along n, has
  *       angles within the current bounds, its new sides cross no front side and
  *       it holds no front point, all in 2D in the frame (t, d); a new point
  *       must also keep 0.5 r from front points and 0.3 r from front sides;
  *       the triangle must lie near the host and face along its normal at its
  *       centroid, and overlap no triangle already made (a front that slipped
- *       past an unseen one round a tight bend must not mesh a region twice);
+ *       past an unseen one round a tight bend must not mesh a region twice),
+ *       nor use an edge that a patch meshed before has inside it;
  *       a side on a line takes the host face on its left (§4.4, eq. 1);
  *   F9  update: a new side that is the reverse of a live one closes both.
  * Failing sides retry with wider bounds (angles 30, 20, 12, 6, 2 degrees and a
@@ -530,6 +534,20 @@ public:
     ++this->Stats.Triangles;
   }
   bool Used(vtkIdType a, vtkIdType b) const { return this->UsedEdges.Contains(EdgeKey(a, b)); }
+  /// True if edge b-c or c-a (local ids) is an inner edge of a patch meshed
+  /// before (Options.TakenEdges).
+  bool Taken(int b, int c, int a) const
+  {
+    const vtkRemeshEdgeSet* taken = this->Options.TakenEdges;
+    if (!taken)
+    {
+      return false;
+    }
+    const vtkIdType gb = this->Locals[b].Global, gc = this->Locals[c].Global,
+                    ga = this->Locals[a].Global;
+    return taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gb, gc)) ||
+      taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gc, ga));
+  }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
     this->SetShape(t, a, b, c);
@@ -893,6 +911,10 @@ bool Front::Valid(int a,
                   this->Used(this->Locals[c].Global, this->Locals[a].Global)))
   {
     return false; // an edge already meshed on this side
+  }
+  if (c >= 0 && this->Taken(b, c, a))
+  {
+    return false; // an inner edge of a patch meshed before
   }
   // Faces along n, with angles within the bounds of this level.
   if ((bx - ax).Cross(cx - ax).Dot(n) <= 0.0)
@@ -1309,6 +1331,7 @@ bool Front::TrySide(int side)
   std::vector<Candidate>& candidates = this->Candidates;
   candidates.clear();
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
+  const double cosAway = std::cos(vtkMath::RadiansFromDegrees(120.0));
   for (int p : this->NearPoints)
   {
     if (p == s.A || p == s.B)
@@ -1319,6 +1342,15 @@ bool Front::TrySide(int side)
     const double distance = (q.X - ideal).Norm();
     if (distance > search || (!q.OnLine && q.Normal.Dot(n) <= cosVisible) ||
         (q.X - m).Dot(d) <= 0.0)
+    {
+      continue;
+    }
+    // A line point has a normal per side: it is a candidate unless every
+    // host face that touches it faces away from this side (a point of a
+    // boundary loop across a thin part, beyond its sharp edge).
+    if (q.OnLine &&
+      this->Locator.Facing(this->Points.HostFace[q.Global],
+        this->Points.Bary.data() + 3 * q.Global, &n.x) <= cosAway)
     {
       continue;
     }
@@ -1740,7 +1772,10 @@ std::string Front::CloseHoles(std::size_t largest)
         for (int k = 0; k < 3 && clean; ++k)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-          clean = edges.insert(key).second && !this->UsedEdges.Contains(key);
+          clean = edges.insert(key).second && !this->UsedEdges.Contains(key) &&
+            !(this->Options.TakenEdges &&
+              this->Options.TakenEdges->Contains(
+                vtkRemeshEdgeSet::UndirectedKey(t[k], t[(k + 1) % 3])));
         }
       }
     }

@@ -32,6 +32,7 @@
 #include <array>  // for std::array
 #include <vector> // for std::vector
 
+class vtkRemeshEdgeSet;
 class vtkRemeshHostLocator;
 class vtkRemeshSizingField;
 
@@ -58,6 +59,13 @@ public:
   /// same, or the patch counts as not meshed (a fold or a missed hole).
   /// Not checked when left at its default.
   long ExpectedEulerCharacteristic = VTK_LONG_MAX;
+  /// Edges (vtkRemeshEdgeSet::UndirectedKey of global point ids) that the
+  /// patches meshed before use inside themselves between two of their
+  /// boundary points, or null. No triangle here may use one: where two
+  /// patches share all of a small boundary (the two sheets of a flattened
+  /// part), both could take the same chord, and four triangles would meet
+  /// on it.
+  const vtkRemeshEdgeSet* TakenEdges = nullptr;
 
   /// The triangles from `first` on must form a surface with the patch's
   /// boundary and topology: every edge on two triangles that run along it in

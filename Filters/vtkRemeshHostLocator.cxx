@@ -60,6 +60,51 @@ const double* vtkRemeshHostLocator::FaceNormal(vtkIdType face) const
 }
 
 //------------------------------------------------------------------------------
+double vtkRemeshHostLocator::Facing(vtkIdType face,
+  const double bary[3],
+  const double direction[3]) const
+{
+  const double tiny = 1e-9;
+  int zeros = 0, zero = -1, one = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (bary[k] < tiny)
+    {
+      ++zeros;
+      zero = k;
+    }
+    else
+    {
+      one = k;
+    }
+  }
+  double best = Dot(this->Host.GetFaceNormal(face), direction);
+  const vtkIdType* faces = nullptr;
+  vtkIdType count = 0;
+  if (zeros == 1)
+  {
+    // On the edge of the other two corners (edge k joins corners k, k + 1).
+    const vtkIdType edge = this->Host.FaceEdges[3 * face + (zero + 1) % 3];
+    faces = this->Host.EdgeFaces.GetRow(edge);
+    count = this->Host.EdgeFaces.GetRowSize(edge);
+  }
+  else if (zeros == 2)
+  {
+    const vtkIdType vertex = this->Host.Triangles[3 * face + one];
+    faces = this->Host.VertexFaces.GetRow(vertex);
+    count = this->Host.VertexFaces.GetRowSize(vertex);
+  }
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (this->FacePatch[faces[i]] == this->Patch)
+    {
+      best = std::max(best, Dot(this->Host.GetFaceNormal(faces[i]), direction));
+    }
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::BuildNormals()
 {
   this->VertexSlot.assign(this->Host.GetNumberOfPoints(), -1);

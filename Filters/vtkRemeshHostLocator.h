@@ -81,6 +81,12 @@ public:
   /// The unit normal of a host face.
   const double* FaceNormal(vtkIdType face) const;
 
+  /// Of the faces of the patch that hold the point at `bary` of `face` (that
+  /// face; also the one across the edge the point lies on; all round the
+  /// vertex it is), the largest cosine between a face normal and
+  /// `direction`. A point on a line faces the sides that touch it there.
+  double Facing(vtkIdType face, const double bary[3], const double direction[3]) const;
+
   /// The patch's smooth normal at barycentric coordinates `bary` of `face`:
   /// area-weighted vertex normals of this patch's faces only (so a ridge
   /// point gets the normal of this side), interpolated and normalised. Far

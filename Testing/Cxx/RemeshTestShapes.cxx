@@ -17,6 +17,7 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -199,6 +200,50 @@ vtkSmartPointer<vtkPolyData> CreasedPlate()
       const vtkIdType a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
       faces.push_back({ a, b, c });
       faces.push_back({ a, c, d });
+    }
+  }
+  return Make(coordinates, faces);
+}
+
+vtkSmartPointer<vtkPolyData> TeardropPrism()
+{
+  // The section, counter-clockwise seen from +z: the sharp edge, the upper
+  // tangent, the arc round the front, the lower tangent.
+  const int arc = 24;
+  const double tangent = std::acos(1.0 / 3.0); // polar angle of the tangent points
+  const double upper[2] = { std::cos(tangent), std::sin(tangent) };
+  std::vector<std::array<double, 2>> section;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double t = k / 4.0;
+    section.push_back({ { 3.0 + t * (upper[0] - 3.0), t * upper[1] } });
+  }
+  for (int k = 0; k < arc; ++k)
+  {
+    const double phi = tangent + 2.0 * (vtkMath::Pi() - tangent) * k / arc;
+    section.push_back({ { std::cos(phi), std::sin(phi) } });
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    const double t = k / 4.0;
+    section.push_back({ { upper[0] + t * (3.0 - upper[0]), -upper[1] * (1.0 - t) } });
+  }
+  const vtkIdType n = static_cast<vtkIdType>(section.size());
+  std::vector<double> coordinates;
+  for (int layer = 0; layer < 3; ++layer)
+  {
+    for (const auto& xy : section)
+    {
+      coordinates.insert(coordinates.end(), { xy[0], xy[1], 1.0 * layer });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> faces;
+  for (vtkIdType layer = 0; layer < 2; ++layer)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType a = layer * n + k, b = layer * n + (k + 1) % n;
+      faces.push_back({ a, b, b + n, a + n }); // outward: the section runs counter-clockwise
     }
   }
   return Make(coordinates, faces);

@@ -40,6 +40,12 @@ vtkSmartPointer<vtkPolyData> StripWithFillet();
 /// patch at the default feature angle). The fillets tilt the vertex normals
 /// at all four corners of the flat quad, so that its diagonal would bend.
 vtkSmartPointer<vtkPolyData> PlateBetweenFillets();
+/// Open prism z in [0, 2] over a teardrop: the unit circle about the origin
+/// from its upper to its lower tangent point through x = -1 (24 facets),
+/// and the two tangents from there to the sharp edge at (3, 0) (4 facets
+/// each; a 39 degree wedge). One patch: the sharp edge is an internal line
+/// from one boundary loop to the other, as a wing's trailing edge.
+vtkSmartPointer<vtkPolyData> TeardropPrism();
 /// Open curved plate z = 2 (x^2 + y^2) + 0.6 |x| w(y) over [-1, 1]^2 (a
 /// 40 x 40 grid, split into triangles): a crease along x = 0 whose sides
 /// meet at 62 degrees for |y| < 0.5 and that fades out by |y| = 0.8, so

@@ -294,3 +294,20 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
     EXPECT_NE(text.str().find(name), std::string::npos) << name;
   }
 }
+
+TEST(DiscreteSurfaceRemesher, SharpEdgeOfAWedgeIsMeshedByTheFront)
+{
+  // Near the sharp edge the two sides are closer than h: a side must not
+  // close onto a point of the boundary loop on the other side (every host
+  // face there faces away), or the mesh wraps round the edge and the front
+  // cannot close (then the patch went to the local remesher).
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(RemeshTestShapes::TeardropPrism());
+  remesher->SetTargetEdgeLength(0.15);
+  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(RemeshTestChecks::Count(result.Mesh, "LocalRemeshedPatches"), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_GE(RemeshTestChecks::Count(result.Mesh, "MinimumAngle"), 25.0);
+  EXPECT_GE(RemeshTestChecks::Count(result.Mesh, "EdgesInBand"), 0.95);
+}

@@ -5,6 +5,7 @@
 // rejected with an error message). Prints the counts per file.
 #include "RemeshTestChecks.h"
 #include "RemeshTestShapes.h"
+#include "vtkDiscreteSurfaceRemesher.h"
 #include "vtkSurfaceFeatureRecovery.h"
 
 #include "vtkExecutive.h"
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -88,5 +90,47 @@ TEST(SharedData, EveryFileLoadsAndYieldsAValidDecomposition)
       count("NumberOfCorners"),
       count("NumberOfPatches"),
       count("BoundaryLoops"));
+  }
+}
+
+TEST(SharedData, FootbonesStayEdgeManifold)
+{
+  // Small patches of the footbones scan that share all of their boundary
+  // (two sheets of a flattened part) must not both take the same chord
+  // between two of its points: four triangles would meet on it.
+  const std::filesystem::path file =
+    std::filesystem::path(DSR_SHARED_DATA_DIR) / "medical" / "footbones_vtk.ply";
+  if (!std::filesystem::is_regular_file(file))
+  {
+    GTEST_SKIP() << "no " << file;
+  }
+  auto input = RemeshTestShapes::Read(file.string());
+  ASSERT_NE(input, nullptr);
+  for (double relative : { 0.01, 0.02 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(input);
+    remesher->SetRelativeEdgeLength(relative);
+    remesher->MeasureFidelityOff();
+    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType count;
+      const vtkIdType* ids;
+      result.Mesh->GetCellPoints(c, count, ids);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        const vtkIdType a = ids[k], b = ids[(k + 1) % count];
+        ++uses[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+    int nonManifold = 0;
+    for (const auto& use : uses)
+    {
+      nonManifold += use.second > 2 ? 1 : 0;
+    }
+    EXPECT_EQ(nonManifold, 0) << "relative edge length " << relative;
   }
 }
