@@ -546,7 +546,7 @@ public:
     const vtkIdType gb = this->Locals[b].Global, gc = this->Locals[c].Global,
                     ga = this->Locals[a].Global;
     return taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gb, gc)) ||
-      taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gc, ga));
+           taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gc, ga));
   }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
@@ -606,6 +606,21 @@ public:
     return !loopSides.empty();
   }
   void DropStaleSides();
+  /// The smooth normal of the host under the midpoint of a side (F5's).
+  Vec SideNormal(int side)
+  {
+    const Local& pa = this->Locals[this->Sides[side].A];
+    const Local& pb = this->Locals[this->Sides[side].B];
+    const Vec m = (pa.X + pb.X) * 0.5;
+    const Vec t = (pb.X - pa.X).Unit();
+    const bool onLine = pa.OnLine && pb.OnLine;
+    const vtkRemeshHostPoint mid = onLine
+                                     ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x)
+                                     : this->Locator.Project(&m.x, pa.OnLine ? pb.Face : pa.Face);
+    Vec n;
+    this->Locator.Normal(mid.Face, mid.Bary, &n.x);
+    return n;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -1027,7 +1042,7 @@ bool Front::Valid(int a,
     // A front point on a new side (a slit's middle point under a chord
     // between its ends): the side would pass through it.
     if (!isNew &&
-      (SegmentDistance(q, a2, c2) < 1e-3 * scale || SegmentDistance(q, c2, b2) < 1e-3 * scale))
+        (SegmentDistance(q, a2, c2) < 1e-3 * scale || SegmentDistance(q, c2, b2) < 1e-3 * scale))
     {
       return false;
     }
@@ -1297,8 +1312,12 @@ bool Front::TrySide(int side)
   // sides of the line (an internal line, a sharp trailing edge) the smooth
   // normal there mixes both sides, and the face's own normal is used.
   const bool onLine = this->IsLinePoint(pa.Global) && this->IsLinePoint(pb.Global);
-  const vtkRemeshHostPoint mid = onLine ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x)
-                                        : this->Locator.Project(&m.x, pa.Face);
+  // The walk starts from the host face of an end inside the patch: a line
+  // point's face may lie on the other side of its line (of a thin part's
+  // sharp edge), where the walk would stay.
+  const vtkIdType hint = this->IsLinePoint(pa.Global) ? pb.Face : pa.Face;
+  const vtkRemeshHostPoint mid =
+    onLine ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x) : this->Locator.Project(&m.x, hint);
   Vec n;
   this->Locator.Normal(mid.Face, mid.Bary, &n.x);
   if (onLine)
@@ -1348,9 +1367,9 @@ bool Front::TrySide(int side)
     // A line point has a normal per side: it is a candidate unless every
     // host face that touches it faces away from this side (a point of a
     // boundary loop across a thin part, beyond its sharp edge).
-    if (q.OnLine &&
-      this->Locator.Facing(this->Points.HostFace[q.Global],
-        this->Points.Bary.data() + 3 * q.Global, &n.x) <= cosAway)
+    if (q.OnLine && this->Locator.Facing(this->Points.HostFace[q.Global],
+                      this->Points.Bary.data() + 3 * q.Global,
+                      &n.x) <= cosAway)
     {
       continue;
     }
@@ -1584,12 +1603,18 @@ std::string Front::CloseHoles(std::size_t largest)
       }
       // At a point where the front touches itself, follow the side that
       // turns least clockwise from the way back: the hole stays on the left.
+      // At a line point the turns are seen along the normal of the surface
+      // the incoming side runs on: the point's own normal may be that of the
+      // other side of its line (of a thin part's sharp edge), where the turns
+      // would lead the loop into the other side's hole.
       int chosen = -1;
       double bestTurn = 10.0;
       const Local& at = this->Locals[next];
+      const bool crowded = it->second.size() > 1 && at.OnLine;
+      const Vec normal = crowded ? this->SideNormal(side) : at.Normal;
       const Vec back = this->Locals[this->Sides[side].A].X - at.X;
-      const Vec u = (back - at.Normal * back.Dot(at.Normal)).Unit();
-      const Vec v = at.Normal.Cross(u);
+      const Vec u = (back - normal * back.Dot(normal)).Unit();
+      const Vec v = normal.Cross(u);
       for (int candidate : it->second)
       {
         if (used[candidate])
@@ -1655,13 +1680,25 @@ std::string Front::CloseHoles(std::size_t largest)
     // Ear clipping in the loop's tangent plane (average point normal); the
     // triangles are kept only if the whole loop closes.
     std::vector<std::array<vtkIdType, 3>> pending;
+    // The loop's normal from its points' normals; a line point's own may be
+    // that of the other side of its line, so it takes the host normal under
+    // the loop's side that leaves it.
+    std::vector<Vec> normals(loop.size());
     Vec n(0, 0, 0), centre(0, 0, 0);
-    for (int p : loop)
+    for (std::size_t i = 0; i < loop.size(); ++i)
     {
-      n = n + this->Locals[p].Normal;
+      const int p = loop[i];
+      normals[i] = this->Locals[p].OnLine ? this->SideNormal(loopSides[i]) : this->Locals[p].Normal;
+      n = n + normals[i];
       centre = centre + this->Locals[p].X;
     }
     n = n.Unit();
+    const std::vector<int> original = loop;
+    auto pointNormal = [&](int p)
+    {
+      const auto at = std::find(original.begin(), original.end(), p);
+      return at == original.end() ? this->Locals[p].Normal : normals[at - original.begin()];
+    };
     centre = centre * (1.0 / static_cast<double>(loop.size()));
     Vec u = (std::fabs(n.x) < 0.9 ? Vec(1, 0, 0) : Vec(0, 1, 0)).Cross(n).Unit();
     const Vec v = n.Cross(u);
@@ -1716,8 +1753,7 @@ std::string Front::CloseHoles(std::size_t largest)
                     w = loop[(i + 1) % loop.size()];
           const Vec& px = this->Locals[p].X;
           const Vec normal = (this->Locals[q].X - px).Cross(this->Locals[w].X - px);
-          const Vec pointNormals =
-            this->Locals[p].Normal + this->Locals[q].Normal + this->Locals[w].Normal;
+          const Vec pointNormals = pointNormal(p) + pointNormal(q) + pointNormal(w);
           if (normal.Dot(pointNormals) <= 0.0 ||
               this->Used(this->Locals[w].Global, this->Locals[p].Global))
           {
@@ -1772,10 +1808,10 @@ std::string Front::CloseHoles(std::size_t largest)
         for (int k = 0; k < 3 && clean; ++k)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-          clean = edges.insert(key).second && !this->UsedEdges.Contains(key) &&
-            !(this->Options.TakenEdges &&
-              this->Options.TakenEdges->Contains(
-                vtkRemeshEdgeSet::UndirectedKey(t[k], t[(k + 1) % 3])));
+          clean =
+            edges.insert(key).second && !this->UsedEdges.Contains(key) &&
+            !(this->Options.TakenEdges && this->Options.TakenEdges->Contains(
+                                            vtkRemeshEdgeSet::UndirectedKey(t[k], t[(k + 1) % 3])));
         }
       }
     }
@@ -1829,7 +1865,8 @@ void Front::DropStaleSides()
 // patch's boundary and topology: every edge on two triangles that run along
 // it in opposite directions, except the initial sides, each on exactly one
 // triangle that runs along it; and V - E + F as on the input.
-vtkRemeshStatus vtkRemeshAdvancingFront::CheckPatchMesh(const std::vector<std::array<vtkIdType, 2>>& front,
+vtkRemeshStatus vtkRemeshAdvancingFront::CheckPatchMesh(
+  const std::vector<std::array<vtkIdType, 2>>& front,
   const std::vector<std::array<vtkIdType, 2>>& dropped,
   const std::vector<vtkIdType>& triangles,
   std::size_t first,

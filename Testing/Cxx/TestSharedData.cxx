@@ -134,3 +134,32 @@ TEST(SharedData, FootbonesStayEdgeManifold)
     EXPECT_EQ(nonManifold, 0) << "relative edge length " << relative;
   }
 }
+
+TEST(SharedData, WingTrailingEdgeIsMeshedByTheFront)
+{
+  // The wing's trailing edge is an internal line of its one patch, thinner
+  // than h over several h: the holes left at it on either side must close
+  // as holes of their own side (measured before: the front failed at both
+  // sizes and the patch went to the local remesher, smallest angle 0.01).
+  const std::filesystem::path file =
+    std::filesystem::path(DSR_SHARED_DATA_DIR) / "aero" / "wing_5degrees_openfoam.obj";
+  if (!std::filesystem::is_regular_file(file))
+  {
+    GTEST_SKIP() << "no " << file;
+  }
+  auto input = RemeshTestShapes::Read(file.string());
+  ASSERT_NE(input, nullptr);
+  for (double relative : { 0.01, 0.02 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(input);
+    remesher->SetRelativeEdgeLength(relative);
+    remesher->MeasureFidelityOff();
+    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0) << "relative edge length " << relative;
+    EXPECT_GE(result.Count("MinimumAngleAwayFromCorners"), 25.0)
+      << "relative edge length " << relative;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  }
+}
