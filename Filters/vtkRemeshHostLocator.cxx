@@ -141,57 +141,23 @@ void vtkRemeshHostLocator::BuildNormals()
     std::sort(split.begin(), split.end());
     split.erase(std::unique(split.begin(), split.end()), split.end());
   }
-  std::vector<vtkIdType> fan, side;
+  std::vector<vtkIdType> side;
+  std::vector<std::pair<vtkIdType, vtkIdType>> sides; // side, slot
   for (const vtkIdType v : split)
   {
-    fan.clear();
+    this->Host.VertexSides(v, *this->EdgeLine, side);
+    // The first side of this patch keeps the vertex's slot; each other side
+    // gets its own. (Faces joined across an edge on no line are of one patch.)
+    sides.clear();
     const vtkIdType* faces = this->Host.VertexFaces.GetRow(v);
     for (vtkIdType i = 0; i < this->Host.VertexFaces.GetRowSize(v); ++i)
     {
-      if (inPatch(faces[i]))
+      const vtkIdType f = faces[i];
+      if (!inPatch(f))
       {
-        fan.push_back(faces[i]);
+        continue;
       }
-    }
-    side.resize(fan.size());
-    for (std::size_t i = 0; i < fan.size(); ++i)
-    {
-      side[i] = static_cast<vtkIdType>(i);
-    }
-    const auto root = [&side](vtkIdType i)
-    {
-      while (side[i] != i)
-      {
-        i = side[i] = side[side[i]];
-      }
-      return i;
-    };
-    for (std::size_t i = 0; i < fan.size(); ++i)
-    {
-      const vtkIdType f = fan[i];
-      const vtkIdType* corners = this->Host.Triangles.data() + 3 * f;
-      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
-      for (const vtkIdType e :
-        { this->Host.FaceEdges[3 * f + k], this->Host.FaceEdges[3 * f + (k + 2) % 3] })
-      {
-        if (onLine(e) || this->Host.EdgeFaces.GetRowSize(e) != 2)
-        {
-          continue;
-        }
-        const vtkIdType* two = this->Host.EdgeFaces.GetRow(e);
-        const vtkIdType g = two[0] == f ? two[1] : two[0];
-        const auto at = std::lower_bound(fan.begin(), fan.end(), g);
-        if (at != fan.end() && *at == g)
-        {
-          side[root(static_cast<vtkIdType>(i))] = root(static_cast<vtkIdType>(at - fan.begin()));
-        }
-      }
-    }
-    // The first side keeps the vertex's slot; each other side gets its own.
-    std::vector<std::pair<vtkIdType, vtkIdType>> sides; // root, slot
-    for (std::size_t i = 0; i < fan.size(); ++i)
-    {
-      const vtkIdType r = root(static_cast<vtkIdType>(i));
+      const vtkIdType r = side[i];
       auto it = std::find_if(
         sides.begin(), sides.end(), [r](const auto& entry) { return entry.first == r; });
       if (it == sides.end())
@@ -199,10 +165,8 @@ void vtkRemeshHostLocator::BuildNormals()
         sides.emplace_back(r, sides.empty() ? this->VertexSlot[v] : slots++);
         it = sides.end() - 1;
       }
-      const vtkIdType* corners = this->Host.Triangles.data() + 3 * fan[i];
-      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
-      auto inserted = this->CornerSlots.emplace(fan[i], std::array<vtkIdType, 3>{ { -1, -1, -1 } });
-      inserted.first->second[k] = it->second;
+      auto inserted = this->CornerSlots.emplace(f, std::array<vtkIdType, 3>{ { -1, -1, -1 } });
+      inserted.first->second[this->Host.Corner(f, v)] = it->second;
     }
   }
   this->VertexNormals.assign(3 * static_cast<std::size_t>(slots), 0.0);

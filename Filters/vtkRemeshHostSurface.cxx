@@ -67,6 +67,53 @@ struct ComputeNormals
 } // namespace
 
 //------------------------------------------------------------------------------
+void vtkRemeshHostSurface::VertexSides(vtkIdType vertex,
+  const std::vector<vtkIdType>& edgeLine,
+  std::vector<vtkIdType>& sides) const
+{
+  // Union-find over the fan; the row is sorted, so a face is found in it by
+  // binary search.
+  const vtkIdType* faces = this->VertexFaces.GetRow(vertex);
+  const vtkIdType count = this->VertexFaces.GetRowSize(vertex);
+  sides.resize(static_cast<std::size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    sides[i] = i;
+  }
+  const auto root = [&sides](vtkIdType i)
+  {
+    while (sides[i] != i)
+    {
+      i = sides[i] = sides[sides[i]];
+    }
+    return i;
+  };
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const vtkIdType f = faces[i];
+    const int k = this->Corner(f, vertex);
+    for (const vtkIdType e : { this->FaceEdges[3 * f + k], this->FaceEdges[3 * f + (k + 2) % 3] })
+    {
+      if ((!edgeLine.empty() && edgeLine[e] >= 0) || this->EdgeFaces.GetRowSize(e) != 2)
+      {
+        continue;
+      }
+      const vtkIdType* two = this->EdgeFaces.GetRow(e);
+      const vtkIdType g = two[0] == f ? two[1] : two[0];
+      const vtkIdType j = static_cast<vtkIdType>(std::lower_bound(faces, faces + count, g) - faces);
+      if (j < count && faces[j] == g)
+      {
+        sides[root(i)] = root(j);
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    sides[i] = root(i);
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkRemeshHostSurface::FindEdge(vtkIdType a, vtkIdType b) const
 {
   if (a < 0 || b < 0 || a >= this->GetNumberOfPoints() || b >= this->GetNumberOfPoints())

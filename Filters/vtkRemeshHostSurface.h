@@ -93,6 +93,22 @@ public:
 
   /// The edge joining vertices a and b, or -1 if there is none.
   vtkIdType FindEdge(vtkIdType a, vtkIdType b) const;
+
+  /// The corner index (0..2) of `face` at `vertex` (which must be one).
+  int Corner(vtkIdType face, vtkIdType vertex) const
+  {
+    const vtkIdType* corners = this->Triangles.data() + 3 * face;
+    return corners[0] == vertex ? 0 : (corners[1] == vertex ? 1 : 2);
+  }
+
+  /// The sides of the faces round `vertex`: faces joined across the edges
+  /// at the vertex that have two faces and are on no line (`edgeLine`: the
+  /// line of each edge or -1, as vtkRemeshFeatures::EdgeLine; empty: none).
+  /// `sides[i]` (for face i of VertexFaces' row) is the same for the faces
+  /// of one side: the position in the row of one of them.
+  void VertexSides(vtkIdType vertex,
+    const std::vector<vtkIdType>& edgeLine,
+    std::vector<vtkIdType>& sides) const;
 };
 
 #endif

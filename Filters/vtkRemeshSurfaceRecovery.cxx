@@ -233,52 +233,14 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   // side's normal.
   this->CornerNormalIds.assign(3 * static_cast<std::size_t>(numberOfFaces), -1);
   this->Normals.reserve(3 * static_cast<std::size_t>(numberOfVertices));
-  const auto onLine = [&features](vtkIdType e)
-  { return !features.EdgeLine.empty() && features.EdgeLine[e] >= 0; };
-  std::vector<std::pair<vtkIdType, vtkIdType>> slots; // side (its first face), normal id
+  std::vector<std::pair<vtkIdType, vtkIdType>> slots; // side, normal id
   std::vector<vtkIdType> side;                        // per face around v: its side
   for (vtkIdType v = 0; v < numberOfVertices; ++v)
   {
     slots.clear();
     const vtkIdType* faces = host.VertexFaces.GetRow(v);
     const vtkIdType count = host.VertexFaces.GetRowSize(v);
-    // Sides: faces joined across the edges at v that are not on a line
-    // (union-find over the fan; the rows are sorted, so a face is found by
-    // binary search).
-    side.resize(static_cast<std::size_t>(count));
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      side[i] = i;
-    }
-    const auto root = [&side](vtkIdType i)
-    {
-      while (side[i] != i)
-      {
-        i = side[i] = side[side[i]];
-      }
-      return i;
-    };
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      const vtkIdType f = faces[i];
-      const vtkIdType* corners = host.Triangles.data() + 3 * f;
-      const int k = corners[0] == v ? 0 : (corners[1] == v ? 1 : 2);
-      for (const vtkIdType e : { host.FaceEdges[3 * f + k], host.FaceEdges[3 * f + (k + 2) % 3] })
-      {
-        if (onLine(e) || host.EdgeFaces.GetRowSize(e) != 2)
-        {
-          continue;
-        }
-        const vtkIdType* two = host.EdgeFaces.GetRow(e);
-        const vtkIdType g = two[0] == f ? two[1] : two[0];
-        const vtkIdType j =
-          static_cast<vtkIdType>(std::lower_bound(faces, faces + count, g) - faces);
-        if (j < count && faces[j] == g)
-        {
-          side[root(i)] = root(j);
-        }
-      }
-    }
+    host.VertexSides(v, features.EdgeLine, side);
     for (vtkIdType i = 0; i < count; ++i)
     {
       const vtkIdType f = faces[i];
@@ -292,7 +254,7 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
       double c[3];
       Cross(e1, e2, c);
       const double weight = Dot(e1, e1) * Dot(e2, e2);
-      const vtkIdType mine = root(i);
+      const vtkIdType mine = side[i];
       auto it = std::find_if(
         slots.begin(), slots.end(), [mine](const auto& slot) { return slot.first == mine; });
       if (it == slots.end())
