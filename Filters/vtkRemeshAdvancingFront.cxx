@@ -538,15 +538,16 @@ public:
   /// before (Options.TakenEdges).
   bool Taken(int b, int c, int a) const
   {
-    const vtkRemeshEdgeSet* taken = this->Options.TakenEdges;
-    if (!taken)
-    {
-      return false;
-    }
     const vtkIdType gb = this->Locals[b].Global, gc = this->Locals[c].Global,
                     ga = this->Locals[a].Global;
-    return taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gb, gc)) ||
-           taken->Contains(vtkRemeshEdgeSet::UndirectedKey(gc, ga));
+    return this->TakenEdge(gb, gc) || this->TakenEdge(gc, ga);
+  }
+  /// True if the edge of global points p, q is an inner edge of a patch
+  /// meshed before.
+  bool TakenEdge(vtkIdType p, vtkIdType q) const
+  {
+    const vtkRemeshEdgeSet* taken = this->Options.TakenEdges;
+    return taken && taken->Contains(vtkRemeshEdgeSet::UndirectedKey(p, q));
   }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {
@@ -611,15 +612,21 @@ public:
   {
     const Local& pa = this->Locals[this->Sides[side].A];
     const Local& pb = this->Locals[this->Sides[side].B];
-    const Vec m = (pa.X + pb.X) * 0.5;
-    const Vec t = (pb.X - pa.X).Unit();
-    const bool onLine = pa.OnLine && pb.OnLine;
-    const vtkRemeshHostPoint mid = onLine
-                                     ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x)
-                                     : this->Locator.Project(&m.x, pa.OnLine ? pb.Face : pa.Face);
+    const vtkRemeshHostPoint mid =
+      this->SideHost(pa, pb, (pa.X + pb.X) * 0.5, (pb.X - pa.X).Unit());
     Vec n;
     this->Locator.Normal(mid.Face, mid.Bary, &n.x);
     return n;
+  }
+  /// F5: the host point under the midpoint m of side pa -> pb (unit
+  /// direction t), on this patch. A side along a line takes the host face on
+  /// its left (§4.4); any other walks from the host face of its end inside
+  /// the patch: a line point's face may lie on the other side of its line
+  /// (of a thin part's sharp edge), where the walk would stay.
+  vtkRemeshHostPoint SideHost(const Local& pa, const Local& pb, const Vec& m, const Vec& t)
+  {
+    return pa.OnLine && pb.OnLine ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x)
+                                  : this->Locator.Project(&m.x, pa.OnLine ? pb.Face : pa.Face);
   }
 };
 
@@ -1307,17 +1314,12 @@ bool Front::TrySide(int side)
   }
   const Vec m = (pa.X + pb.X) * 0.5;
   const Vec t = (pb.X - pa.X) * (1.0 / length);
-  // F5: host face and normal at the midpoint, on this patch. A side along a
-  // line takes the host face on its left (§4.4); where the patch lies on both
-  // sides of the line (an internal line, a sharp trailing edge) the smooth
-  // normal there mixes both sides, and the face's own normal is used.
-  const bool onLine = this->IsLinePoint(pa.Global) && this->IsLinePoint(pb.Global);
-  // The walk starts from the host face of an end inside the patch: a line
-  // point's face may lie on the other side of its line (of a thin part's
-  // sharp edge), where the walk would stay.
-  const vtkIdType hint = this->IsLinePoint(pa.Global) ? pb.Face : pa.Face;
-  const vtkRemeshHostPoint mid =
-    onLine ? this->Locator.ProjectOnLeft(&m.x, pa.Face, &t.x) : this->Locator.Project(&m.x, hint);
+  // F5: host face and normal at the midpoint, on this patch (SideHost).
+  // Where the patch lies on both sides of a line the side runs along (an
+  // internal line, a sharp trailing edge) the smooth normal there mixes
+  // both sides, and the face's own normal is used.
+  const bool onLine = pa.OnLine && pb.OnLine;
+  const vtkRemeshHostPoint mid = this->SideHost(pa, pb, m, t);
   Vec n;
   this->Locator.Normal(mid.Face, mid.Bary, &n.x);
   if (onLine)
@@ -1808,10 +1810,8 @@ std::string Front::CloseHoles(std::size_t largest)
         for (int k = 0; k < 3 && clean; ++k)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-          clean =
-            edges.insert(key).second && !this->UsedEdges.Contains(key) &&
-            !(this->Options.TakenEdges && this->Options.TakenEdges->Contains(
-                                            vtkRemeshEdgeSet::UndirectedKey(t[k], t[(k + 1) % 3])));
+          clean = edges.insert(key).second && !this->UsedEdges.Contains(key) &&
+                  !this->TakenEdge(t[k], t[(k + 1) % 3]);
         }
       }
     }
