@@ -460,29 +460,27 @@ def fidelity(surface, ref, h):
     result["dback_max_h"] = float(back.max() / h)
     result["dback_mean_h"] = float(back.mean() / h)
     ref_edges, out_edges = sharp_edges(ref.surface), sharp_edges(surface)
-    ref_samples = sample_edges(ref_edges, 0.05 * h)
+    ref_samples, owners = sample_edges(ref_edges, 0.05 * h, segments=True)
     out_samples = sample_edges(out_edges, 0.05 * h)
-    def fraction_near(samples, edges):
-        if not edges.GetNumberOfCells():
-            return 0.0
-        return float((distances_to(locator_of(edges), samples) <= 0.1 * h).mean())
-
-    if len(ref_samples):
-        result["feature_recall"] = fraction_near(ref_samples, out_edges)
-    if len(out_samples):
-        result["feature_precision"] = fraction_near(out_samples, ref_edges)
-    # The same with 0.1 h plus the sagitta of the input's sharp edge: the
-    # input's polygon samples its true ridge only to within that, and a
-    # recovery that puts the ridge on a curve through the polygon's vertices
-    # moves it off the chords by up to it.
+    # Within 0.1 h, and within 0.1 h plus the sagitta of the input's sharp
+    # edge (_chord): the input's polygon samples its true ridge only to
+    # within that, and a recovery that puts the ridge on a curve through the
+    # polygon's vertices moves it off the chords by up to it.
     sagitta = edge_sagittas(ref_edges)
-    if len(ref_samples) and out_edges.GetNumberOfCells():
-        samples, owners = sample_edges(ref_edges, 0.05 * h, segments=True)
-        near = distances_to(locator_of(out_edges), samples) <= 0.1 * h + sagitta[owners]
-        result["feature_recall_chord"] = float(near.mean())
-    if len(out_samples) and ref_edges.GetNumberOfCells():
-        distance, cells = distances_to(locator_of(ref_edges), out_samples, cells=True)
-        result["feature_precision_chord"] = float((distance <= 0.1 * h + sagitta[cells]).mean())
+    if len(ref_samples):
+        if out_edges.GetNumberOfCells():
+            distance = distances_to(locator_of(out_edges), ref_samples)
+            result["feature_recall"] = float((distance <= 0.1 * h).mean())
+            result["feature_recall_chord"] = float((distance <= 0.1 * h + sagitta[owners]).mean())
+        else:
+            result["feature_recall"] = 0.0
+    if len(out_samples):
+        if ref_edges.GetNumberOfCells():
+            distance, cells = distances_to(locator_of(ref_edges), out_samples, cells=True)
+            result["feature_precision"] = float((distance <= 0.1 * h).mean())
+            result["feature_precision_chord"] = float((distance <= 0.1 * h + sagitta[cells]).mean())
+        else:
+            result["feature_precision"] = 0.0
     return result
 
 
