@@ -179,4 +179,14 @@ vtkIdType CountBoundaryEdges(vtkPolyData* surface)
   }
   return count;
 }
+
+vtkIdType CountNonManifoldEdges(vtkPolyData* surface)
+{
+  vtkIdType count = 0;
+  for (const auto& entry : EdgeFaces(surface))
+  {
+    count += entry.second.size() > 2 ? 1 : 0;
+  }
+  return count;
+}
 }

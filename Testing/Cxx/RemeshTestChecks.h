@@ -56,6 +56,9 @@ bool IsConsistentlyOriented(vtkPolyData* surface);
 
 /// Number of edges of `surface` with exactly one face.
 vtkIdType CountBoundaryEdges(vtkPolyData* surface);
+
+/// Number of edges of `surface` with more than two faces.
+vtkIdType CountNonManifoldEdges(vtkPolyData* surface);
 }
 
 #endif

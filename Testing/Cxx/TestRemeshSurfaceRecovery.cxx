@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkTriangle.h"
 
 #include <gtest/gtest.h>
 
@@ -573,20 +574,7 @@ TEST(RemeshSurfaceRecovery, InternalRidgeStaysACrease)
       vtkIdType count;
       const vtkIdType* ids;
       mesh->GetCellPoints(cell, count, ids);
-      double a[3], b[3], c[3];
-      mesh->GetPoint(ids[0], a);
-      mesh->GetPoint(ids[1], b);
-      mesh->GetPoint(ids[2], c);
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      n[0] = u[1] * v[2] - u[2] * v[1];
-      n[1] = u[2] * v[0] - u[0] * v[2];
-      n[2] = u[0] * v[1] - u[1] * v[0];
-      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      for (int k = 0; k < 3; ++k)
-      {
-        n[k] /= length;
-      }
+      vtkTriangle::ComputeNormal(mesh->GetPoints(), 3, ids, n);
     };
     for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
     {

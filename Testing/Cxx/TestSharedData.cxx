@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -93,6 +92,20 @@ TEST(SharedData, EveryFileLoadsAndYieldsAValidDecomposition)
   }
 }
 
+namespace
+{
+// `input` remeshed at `relative` times its diagonal, without the fidelity
+// measure.
+RemeshTestChecks::Run RemeshAt(vtkPolyData* input, double relative)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(relative);
+  remesher->MeasureFidelityOff();
+  return RemeshTestChecks::Update(remesher);
+}
+}
+
 TEST(SharedData, FootbonesStayEdgeManifold)
 {
   // Small patches of the footbones scan that share all of their boundary
@@ -108,30 +121,10 @@ TEST(SharedData, FootbonesStayEdgeManifold)
   ASSERT_NE(input, nullptr);
   for (double relative : { 0.01, 0.02 })
   {
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(input);
-    remesher->SetRelativeEdgeLength(relative);
-    remesher->MeasureFidelityOff();
-    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    const RemeshTestChecks::Run result = RemeshAt(input, relative);
     ASSERT_EQ(result.Errors, 0) << result.Message;
-    std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
-    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-    {
-      vtkIdType count;
-      const vtkIdType* ids;
-      result.Mesh->GetCellPoints(c, count, ids);
-      for (vtkIdType k = 0; k < count; ++k)
-      {
-        const vtkIdType a = ids[k], b = ids[(k + 1) % count];
-        ++uses[{ std::min(a, b), std::max(a, b) }];
-      }
-    }
-    int nonManifold = 0;
-    for (const auto& use : uses)
-    {
-      nonManifold += use.second > 2 ? 1 : 0;
-    }
-    EXPECT_EQ(nonManifold, 0) << "relative edge length " << relative;
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0)
+      << "relative edge length " << relative;
   }
 }
 
@@ -151,11 +144,7 @@ TEST(SharedData, WingTrailingEdgeIsMeshedByTheFront)
   ASSERT_NE(input, nullptr);
   for (double relative : { 0.01, 0.02 })
   {
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(input);
-    remesher->SetRelativeEdgeLength(relative);
-    remesher->MeasureFidelityOff();
-    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    const RemeshTestChecks::Run result = RemeshAt(input, relative);
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0) << "relative edge length " << relative;
     EXPECT_GE(result.Count("MinimumAngleAwayFromCorners"), 25.0)
