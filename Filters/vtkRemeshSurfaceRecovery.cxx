@@ -423,14 +423,18 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkRemeshSurfaceRecovery::Surface::EdgeOf(vtkIdType face, int from, int to) const
+{
+  return this->Host.FaceEdges[3 * face + ((to - from + 3) % 3 == 1 ? from : to)];
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshSurfaceRecovery::Surface::Projection(vtkIdType face,
   int from,
   int to,
   double projection[3]) const
 {
-  // Edge k joins corners k, k+1.
-  const int local = (to - from + 3) % 3 == 1 ? from : to;
-  const vtkIdType edge = this->Host.FaceEdges[3 * face + local];
+  const vtkIdType edge = this->EdgeOf(face, from, to);
   const vtkIdType* corners = this->Host.Triangles.data() + 3 * face;
   const double* xi = this->Host.GetPoint(corners[from]);
   const double* xj = this->Host.GetPoint(corners[to]);
@@ -499,7 +503,7 @@ void vtkRemeshSurfaceRecovery::Surface::Tangent(vtkIdType face,
   const double other = std::acos(std::min(1.0, std::max(-1.0, -Dot(theirs, chord) / theirLength)));
   // The edge's curve may leave its chord by at most DeviationLimit times the
   // chord error at either end: c sin(a) / 4 <= that.
-  const vtkIdType edge = this->Host.FaceEdges[3 * face + ((to - from + 3) % 3 == 1 ? from : to)];
+  const vtkIdType edge = this->EdgeOf(face, from, to);
   // On a line, the line's own chord error where it turns at an end of the
   // edge; else (an edge between two corners) that of the surface around.
   double chordError = this->EdgeDeviation[edge];

@@ -123,6 +123,9 @@ public:
     void Projection(vtkIdType face, int from, int to, double projection[3]) const;
 
   private:
+    /// The host edge of `face` between its corners `from` and `to` (edge k
+    /// joins corners k, k + 1).
+    vtkIdType EdgeOf(vtkIdType face, int from, int to) const;
     void Corners(vtkIdType face,
       const double bary[3],
       double corners[3][3],
