@@ -19,12 +19,13 @@ set(private_classes
   vtkRemeshLocalRemesher
   vtkRemeshPatchRecovery
   vtkRemeshSelfIntersection
+  vtkRemeshSizeFromGeometry
+  vtkRemeshSizingField
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery)
 
 set(private_headers
   vtkRemeshEdgeSet.h
-  vtkRemeshSizingField.h
   vtkRemeshTypes.h
   vtkRemeshVector.h)
 

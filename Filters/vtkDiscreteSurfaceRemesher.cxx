@@ -6,6 +6,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -23,6 +24,7 @@
 #include "vtkRemeshLinePruning.h"
 #include "vtkRemeshLineSmoothing.h"
 #include "vtkRemeshLocalRemesher.h"
+#include "vtkRemeshSizeFromGeometry.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkRemeshSurfaceRecovery.h"
@@ -300,6 +302,25 @@ void TakeInnerEdges(const vtkRemeshMeshPoints& points,
   }
 }
 
+// The fraction of triangle sides within [h/sqrt 2, h sqrt 2] of the size
+// asked for at their midpoints (the band of the sizing field; with a uniform
+// size, the band of the target).
+double EdgesInLocalBand(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  const vtkRemeshSizingField& size)
+{
+  std::size_t inBand = 0;
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+  {
+    const double* a = points.GetPoint(triangles[k]);
+    const double* b = points.GetPoint(triangles[k % 3 == 2 ? k - 2 : k + 1]);
+    const double mid[3] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+    const double length = std::sqrt(vtkMath::Distance2BetweenPoints(a, b)) / size.Size(mid);
+    inBand += (length >= std::sqrt(0.5) && length <= std::sqrt(2.0)) ? 1 : 0;
+  }
+  return triangles.empty() ? 1.0 : static_cast<double>(inBand) / triangles.size();
+}
+
 // Field data of the surface recovery and of the fidelity measurement.
 void AddRecoveryValues(vtkFieldData* fieldData,
   const vtkRemeshSurfaceRecovery::Counts& counts,
@@ -408,6 +429,20 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   {
     line = line >= 0 && prunedLines[line] ? -1 : line; // inner edges from now on
   }
+
+  // Where the geometry asks for less than h (AdaptiveSize): curvature and
+  // bent lines, graded.
+  timer->StartTimer();
+  vtkRemeshSizeFromGeometry::Counts sizeCounts;
+  if (this->AdaptiveSize)
+  {
+    vtkRemeshSizeFromGeometry geometric;
+    geometric.TurnAngle = this->CurvatureAngle;
+    geometric.Gradation = this->SizeGradation;
+    size.Grid = geometric.Execute(host, stages.Features, patches, prunedLines, h, sizeCounts);
+  }
+  timer->StopTimer();
+  const double sizeSeconds = timer->GetElapsedTime();
 
   // 2. Lines first: their points are shared by the patches on both sides.
   timer->StartTimer();
@@ -572,6 +607,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   assembly.Execute(
     input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost, output);
   const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h);
+  const double localBand = EdgesInLocalBand(points, triangles, size);
   timer->StopTimer();
 
   vtkFieldData* fieldData = output->GetFieldData();
@@ -585,6 +621,12 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "MinimumAngle", quality.MinimumAngle },
     { "MaximumAngle", quality.MaximumAngle },
     { "EdgesInBand", quality.EdgesInBand },
+    { "EdgesInLocalBand", localBand },
+    { "SizeAdaptive", this->AdaptiveSize ? 1.0 : 0.0 },
+    { "SizeCurvatureSources", static_cast<double>(sizeCounts.CurvatureSources) },
+    { "SizeLineSources", static_cast<double>(sizeCounts.LineSources) },
+    { "SizeGridNodes", static_cast<double>(sizeCounts.Nodes) },
+    { "SizeSmallestRatio", sizeCounts.SmallestRatio },
     { "MinimumAngleAwayFromCorners", quality.MinimumAngleAwayFromCorners },
     { "MaximumAngleAwayFromCorners", quality.MaximumAngleAwayFromCorners },
     { "SmallAngleTriangles", static_cast<double>(quality.SmallAngleTriangles) },
@@ -606,6 +648,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "LocatorWalks", static_cast<double>(locatorCounts.Walks) },
     { "LocatorOctree", static_cast<double>(locatorCounts.Octree) },
     { "LocatorBruteForce", static_cast<double>(locatorCounts.BruteForce) },
+    { "TimeSize", sizeSeconds },
     { "TimeLines", lineSeconds },
     { "TimeFront", frontSeconds },
     { "TimeImprovement", improvementSeconds },
@@ -660,6 +703,9 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "DanglingLineLength: " << this->DanglingLineLength << "\n";
   os << indent << "SmallPatchArea: " << this->SmallPatchArea << "\n";
+  os << indent << "AdaptiveSize: " << (this->AdaptiveSize ? "On" : "Off") << "\n";
+  os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";
+  os << indent << "SizeGradation: " << this->SizeGradation << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "GeneratePatchIds: " << (this->GeneratePatchIds ? "On" : "Off") << "\n";
   os << indent << "GenerateHostFaceIds: " << (this->GenerateHostFaceIds ? "On" : "Off") << "\n";

@@ -148,6 +148,40 @@ public:
 
   ///@{
   /**
+   * Adaptive size: where the input's own geometry needs it, the size drops
+   * below the target (never below a tenth of it, nor below
+   * MinimumEdgeLength) and grows back by at most SizeGradation per unit
+   * distance: where the surface curves, an edge may turn it by at most
+   * CurvatureAngle; where a line bends, its chords stay within h/20 of it.
+   * Off (the default), the size is uniform. On, the mesh follows the
+   * surface more closely (distance, sharp-edge recall and precision) at the
+   * cost of more triangles and of edges shorter than the target.
+   */
+  vtkSetMacro(AdaptiveSize, bool);
+  vtkGetMacro(AdaptiveSize, bool);
+  vtkBooleanMacro(AdaptiveSize, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With AdaptiveSize: the largest angle, in degrees, by which the surface
+   * may turn along one edge. Range [1, 90]. Default 20.
+   */
+  vtkSetClampMacro(CurvatureAngle, double, 1.0, 90.0);
+  vtkGetMacro(CurvatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * With AdaptiveSize: how fast the size may grow with distance (0.3: by
+   * 0.3 h over a distance h). Range [0.05, 2]. Default 0.3.
+   */
+  vtkSetClampMacro(SizeGradation, double, 0.05, 2.0);
+  vtkGetMacro(SizeGradation, double);
+  ///@}
+
+  ///@{
+  /**
    * Precision of the output points (vtkAlgorithm::DesiredOutputPrecision).
    * Default DEFAULT_PRECISION (that of the input).
    */
@@ -234,6 +268,9 @@ private:
   int SmoothingIterations = 2;
   double DanglingLineLength = 2.0;
   double SmallPatchArea = 0.25;
+  bool AdaptiveSize = false;
+  double CurvatureAngle = 20.0;
+  double SizeGradation = 0.3;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   int RecoveryMode = RECOVERY_NONE;
   bool MeasureFidelity = true;

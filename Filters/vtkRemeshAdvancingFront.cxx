@@ -1983,7 +1983,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     state.AddSide(side[0], side[1], true);
   }
   const double h = size.LargestSize();
-  const double smallest = std::max(size.MinimumSize, 0.5 * h);
+  const double smallest = std::max(size.MinimumSize, 0.5 * size.SmallestSize());
   const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
                           static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
   // Advance, close what is left by ear clipping; where the front is still

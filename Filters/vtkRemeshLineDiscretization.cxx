@@ -139,6 +139,26 @@ std::size_t vtkRemeshLineDiscretization::FindSegment(const vtkRemeshHostSurface&
   return best;
 }
 
+namespace
+{
+/// The integral of 1 / h(x) along a-b: the number of target sizes it spans
+/// (sampled every quarter cell where a grid makes the size vary).
+double InverseSizeIntegral(const vtkRemeshSizingField& size, const double* a, const double* b)
+{
+  const double ds = Distance(a, b);
+  const int n = size.Grid ? std::max(1, static_cast<int>(std::ceil(ds / (0.25 * size.Grid->Cell)))) : 1;
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double t = (k + 0.5) / n;
+    const double x[3] = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]),
+      a[2] + t * (b[2] - a[2]) };
+    sum += (ds / n) / size.Size(x);
+  }
+  return sum;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
@@ -160,9 +180,8 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     {
       const double* a = host.GetPoint(line.Vertices[i]);
       const double* b = host.GetPoint(line.Vertices[i + 1]);
-      const double ds = Distance(a, b);
-      lengths[l] += ds;
-      integral += ds / (0.5 * (size.Size(a) + size.Size(b)));
+      lengths[l] += Distance(a, b);
+      integral += InverseSizeIntegral(size, a, b);
     }
     segments[l] = std::max<vtkIdType>(line.Closed ? 3 : 1, std::llround(integral));
   }
@@ -235,7 +254,7 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     {
       const double* a = host.GetPoint(line.Vertices[i]);
       const double* b = host.GetPoint(line.Vertices[i + 1]);
-      integral[i + 1] = integral[i] + Distance(a, b) / (0.5 * (size.Size(a) + size.Size(b)));
+      integral[i + 1] = integral[i] + InverseSizeIntegral(size, a, b);
     }
     const double step = integral.back() / static_cast<double>(segments[l]);
     std::size_t i = 0;

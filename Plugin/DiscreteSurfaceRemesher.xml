@@ -154,6 +154,42 @@
         between nearly coplanar triangles of one patch, never on a line). 0
         keeps only the swaps. Range [0, 20]; default 2.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetAdaptiveSize"
+                         name="AdaptiveSize"
+                         label="Adaptive Size"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Smaller edges where the input's geometry needs them:
+        where the surface curves, an edge turns it by at most Curvature
+        Angle; where a line bends, its chords stay within h/20 of it. The size
+        never drops below a tenth of the target (nor below the minimum edge
+        length) and grows back by at most Size Gradation per unit distance.
+        Follows the input more closely at the cost of more triangles. Default
+        off (uniform size).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetCurvatureAngle"
+                            name="CurvatureAngle"
+                            label="Curvature Angle"
+                            number_of_elements="1"
+                            default_values="20.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.0" max="90.0" />
+        <Documentation>With Adaptive Size: the largest angle, in degrees, by
+        which the surface may turn along one edge. Range [1, 90]; default
+        20.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetSizeGradation"
+                            name="SizeGradation"
+                            label="Size Gradation"
+                            number_of_elements="1"
+                            default_values="0.3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="2.0" />
+        <Documentation>With Adaptive Size: how fast the size may grow with
+        distance (0.3: by 0.3 h over a distance h). Range [0.05, 2]; default
+        0.3.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty command="SetSmallPatchArea"
                             name="SmallPatchArea"
                             label="Small Patch Area"

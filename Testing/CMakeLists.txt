@@ -27,6 +27,7 @@ set(test_sources
   Cxx/TestRemeshLocalRemesher.cxx
   Cxx/TestRemeshPatchRecovery.cxx
   Cxx/TestRemeshSelfIntersection.cxx
+  Cxx/TestRemeshSizeFromGeometry.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx
   Cxx/TestSharedData.cxx
   Cxx/TestSurfaceFeatureRecovery.cxx)

@@ -56,6 +56,10 @@ Remeshing (without --features-only):
   --relative-edge-length R   target edge length as a fraction of the diagonal
   --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 2)
   --small-patch-area A       merge ridge-bounded patches smaller than A h^2 (default 0.25; 0: keep)
+  --adaptive-size            smaller edges where the surface curves or a line bends
+                             (down to h/10, graded; default: uniform h)
+  --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
+  --size-gradation G         with --adaptive-size: size growth per unit distance (default 0.3)
   --dangling-line-length L   drop dangling ridges shorter than L h (default 2; 0: keep)
   --recovery MODE            none | closest-point | quadratic | cubic: move the new
                              points off the input's facets (default none)
@@ -90,6 +94,9 @@ struct Options
   int SmoothingIterations = 2;
   bool MeasureFidelity = true;
   double SmallPatchArea = 0.25;
+  bool AdaptiveSize = false;
+  double CurvatureAngle = 20.0;
+  double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
   std::string Report;
   bool Quiet = false;
@@ -217,6 +224,18 @@ Options ParseArguments(int argc, char* argv[])
       {
         BadUsage("--relative-edge-length must be in (0, 1]");
       }
+    }
+    else if (arg == "--adaptive-size")
+    {
+      options.AdaptiveSize = true;
+    }
+    else if (arg == "--curvature-angle")
+    {
+      options.CurvatureAngle = ParseNumber(arg, value(), 1.0, 90.0);
+    }
+    else if (arg == "--size-gradation")
+    {
+      options.SizeGradation = ParseNumber(arg, value(), 0.05, 2.0);
     }
     else if (arg == "--small-patch-area")
     {
@@ -444,6 +463,9 @@ int main(int argc, char* argv[])
     remesher->SetSmoothingIterations(options.SmoothingIterations);
     remesher->SetMeasureFidelity(options.MeasureFidelity);
     remesher->SetSmallPatchArea(options.SmallPatchArea);
+    remesher->SetAdaptiveSize(options.AdaptiveSize);
+    remesher->SetCurvatureAngle(options.CurvatureAngle);
+    remesher->SetSizeGradation(options.SizeGradation);
     remesher->SetDanglingLineLength(options.DanglingLineLength);
     const std::pair<const char*, int> recoveryModes[] = {
       { "none", vtkDiscreteSurfaceRemesher::RECOVERY_NONE },
@@ -547,6 +569,14 @@ int main(int argc, char* argv[])
       report.Set("quality", "minimum_angle", count("MinimumAngle"));
       report.Set("quality", "maximum_angle", count("MaximumAngle"));
       report.Set("quality", "edges_in_band", count("EdgesInBand"));
+      report.Set("quality", "edges_in_local_band", count("EdgesInLocalBand"));
+      report.Set("sizing", "adaptive", count("SizeAdaptive") > 0.0 ? "on" : "off");
+      report.Set("sizing", "curvature_angle", options.CurvatureAngle);
+      report.Set("sizing", "gradation", options.SizeGradation);
+      report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));
+      report.Set("sizing", "line_sources", count("SizeLineSources"));
+      report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
+      report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));
       report.Set(
         "quality", "minimum_angle_away_from_corners", count("MinimumAngleAwayFromCorners"));
       report.Set(
@@ -596,6 +626,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "locator_walks", count("LocatorWalks"));
       report.Set("mesh", "locator_octree", count("LocatorOctree"));
       report.Set("mesh", "locator_brute_force", count("LocatorBruteForce"));
+      report.Set("timings_s", "sizing", count("TimeSize"));
       report.Set("timings_s", "lines", count("TimeLines"));
       report.Set("timings_s", "mesh", count("TimeFront"));
       report.Set("timings_s", "improvement", count("TimeImprovement"));

@@ -51,6 +51,9 @@ maxAngNC    quality.maximum_angle_away_from_corners: the same over triangles
 q<0.5       quality.low_quality_fraction: fraction of triangles with q < 0.5.
 band        quality.edges_in_band: fraction of edges whose length is in the
             tool's accepted band around the target h.
+lband       quality.edges_in_local_band: the same band around the size the
+            sizing field asks for at each edge's midpoint (differs from band
+            only with --adaptive-size).
 bnd o/i     boundary edges (edges of one face) of the output / of the
             prepared input, counted here from the two files.
 chi o/i     Euler characteristic V - E + F of the output / of the prepared
@@ -636,6 +639,7 @@ COLUMNS = [  # header, width, row -> text
     ("maxAngNC", 8, lambda r: fmt(r.get("maximum_angle_away_from_corners"), "%.1f")),
     ("q<0.5", 6, lambda r: fmt(r.get("low_quality_fraction"), "%.4f")),
     ("band", 5, lambda r: fmt(r.get("edges_in_band"), "%.3f")),
+    ("lband", 5, lambda r: fmt(r.get("edges_in_local_band"), "%.3f")),
     ("bnd o/i", 11, lambda r: "%s/%s" % (fmt(r.get("boundary_out"), "%d"), fmt(r.get("boundary_in"), "%d"))),
     ("chi o/i", 9, lambda r: "%s/%s" % (fmt(r.get("euler_out"), "%d"), fmt(r.get("euler_in"), "%d"))),
     ("dmax/h", 8, lambda r: fmt(r.get("dmax_h"), "%.3g")),
@@ -727,6 +731,7 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     timings = report.get("timings_s", {})
     row["triangles"] = report.get("output", {}).get("triangles")
     for key in ("mean_quality", "minimum_angle", "maximum_angle", "low_quality_fraction", "edges_in_band",
+                "edges_in_local_band",
                 "target_edge_length", "minimum_angle_away_from_corners",
                 "maximum_angle_away_from_corners", "small_angle_triangles",
                 "small_angle_triangles_at_corners"):
@@ -796,6 +801,8 @@ def main(argv=None):
     parser.add_argument("--no-snapshot", action="store_true",
                         help="run --tool in place instead of a copy taken at the start")
     parser.add_argument("--threads", type=int, default=0, help="pass --threads N to the tool (default: all)")
+    parser.add_argument("--adaptive-size", action="store_true",
+                        help="pass --adaptive-size: sizes from curvature and bent lines")
     parser.add_argument("--json", default=None, help="also write all rows and the summary to this JSON file")
     parser.add_argument("--no-fidelity", action="store_true",
                         help="skip the two-sided distance and the feature recall / precision")
@@ -818,6 +825,8 @@ def main(argv=None):
     if not os.path.isdir(args.data):
         parser.error("--data %s is not a folder" % args.data)
     args.tool_extra = ["--threads", str(args.threads)] if args.threads else []
+    if args.adaptive_size:
+        args.tool_extra.append("--adaptive-size")
     os.makedirs(args.out_dir, exist_ok=True)
 
     start = time.monotonic()
@@ -908,6 +917,7 @@ def main(argv=None):
                              ("maximum_angle_away_from_corners", max, "max angle away from corners"),
                              ("low_quality_fraction", max, "fraction q<0.5"),
                              ("edges_in_band", min, "edges in band"),
+                             ("edges_in_local_band", min, "edges in local band"),
                              ("dmax_h", max, "dmax/h"), ("dback_max_h", max, "dback/h"),
                              ("feature_recall", min, "feature recall"),
                              ("feature_precision", min, "feature precision")):

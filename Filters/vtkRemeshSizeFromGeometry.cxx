@@ -1,0 +1,338 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshSizeFromGeometry.h"
+
+#include "vtkMath.h"
+#include "vtkRemeshHostSurface.h"
+#include "vtkRemeshSizingField.h"
+#include "vtkRemeshVector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+
+namespace
+{
+using Vec = vtkRemeshVector;
+
+/// The grid while it is built: cells h/2 wide, nodes at their corners.
+class GridBuilder
+{
+public:
+  GridBuilder(const std::array<double, 6>& bounds, double cell)
+  {
+    this->Grid = std::make_shared<vtkRemeshSizeGrid>();
+    this->Grid->Cell = cell;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Grid->Origin[c] = bounds[2 * c] - 2.0 * cell;
+    }
+  }
+
+  void CellOf(const double* x, long ijk[3]) const
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ijk[c] = static_cast<long>(std::floor((x[c] - this->Grid->Origin[c]) / this->Grid->Cell));
+    }
+  }
+
+  /// Stores the corners of x's cell (ratio 1 where new).
+  void Touch(const double* x)
+  {
+    long ijk[3];
+    this->CellOf(x, ijk);
+    for (int k = 0; k < 8; ++k)
+    {
+      this->Grid->Nodes.emplace(
+        vtkRemeshSizeGrid::Key(ijk[0] + (k & 1), ijk[1] + ((k >> 1) & 1), ijk[2] + ((k >> 2) & 1)),
+        1.0f);
+    }
+  }
+
+  /// A source: the corners of x's cell ask for at most `ratio`, plus
+  /// `growth` per unit distance from x.
+  void Splat(const double* x, double ratio, double growth)
+  {
+    long ijk[3];
+    this->CellOf(x, ijk);
+    for (int k = 0; k < 8; ++k)
+    {
+      const long n[3] = { ijk[0] + (k & 1), ijk[1] + ((k >> 1) & 1), ijk[2] + ((k >> 2) & 1) };
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double offset = this->Grid->Origin[c] + n[c] * this->Grid->Cell - x[c];
+        d2 += offset * offset;
+      }
+      const auto value = static_cast<float>(ratio + growth * std::sqrt(d2));
+      float& node = this->Grid->Nodes[vtkRemeshSizeGrid::Key(n[0], n[1], n[2])];
+      node = (node == 0.0f) ? value : std::min(node, value);
+    }
+  }
+
+  std::shared_ptr<vtkRemeshSizeGrid> Grid;
+};
+
+/// Union-find over the host faces.
+vtkIdType Find(std::vector<vtkIdType>& parent, vtkIdType f)
+{
+  while (parent[f] != f)
+  {
+    parent[f] = parent[parent[f]];
+    f = parent[f];
+  }
+  return f;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
+  const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  const std::vector<char>& pruned,
+  double h,
+  Counts& counts) const
+{
+  counts = Counts();
+  const vtkIdType numberOfFaces = host.GetNumberOfFaces();
+  if (!(h > 0.0) || numberOfFaces == 0)
+  {
+    return nullptr;
+  }
+  const double cell = 0.5 * h;
+  const double floor = std::max(1e-3, std::min(1.0, this->Floor));
+  GridBuilder builder(host.Bounds, cell);
+  std::vector<std::pair<Vec, double>> sources;
+  auto addSource = [&](const Vec& x, double ratio, vtkIdType& count)
+  {
+    if (ratio < 1.0)
+    {
+      sources.emplace_back(x, std::max(floor, ratio));
+      ++count;
+    }
+  };
+  // Sources along a segment, every half cell, ends included.
+  auto addSegment = [&](const Vec& a, const Vec& b, double ratio, vtkIdType& count)
+  {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).Norm() / (0.5 * cell))));
+    for (int k = 0; k <= n; ++k)
+    {
+      addSource(a + (b - a) * (static_cast<double>(k) / n), ratio, count);
+    }
+  };
+  auto isLineEdge = [&](vtkIdType e)
+  {
+    const vtkIdType line = features.EdgeLine[e];
+    return line >= 0 && (pruned.empty() || !pruned[line]);
+  };
+
+  // The cells that the surface passes through.
+  for (vtkIdType f = 0; f < numberOfFaces; ++f)
+  {
+    const Vec a(host.GetPoint(host.Triangles[3 * f]));
+    const Vec b(host.GetPoint(host.Triangles[3 * f + 1]));
+    const Vec c(host.GetPoint(host.Triangles[3 * f + 2]));
+    const double longest = std::max({ (b - a).Norm(), (c - b).Norm(), (a - c).Norm() });
+    const int n = std::max(1, static_cast<int>(std::ceil(longest / (0.5 * cell))));
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; i + j <= n; ++j)
+      {
+        const Vec x = a + (b - a) * (static_cast<double>(i) / n) + (c - a) * (static_cast<double>(j) / n);
+        builder.Touch(&x.x);
+      }
+    }
+  }
+
+  // 1. Curvature inside patches, between groups of faces (per cell, patch
+  // and edge-connected piece).
+  const double turn = vtkMath::RadiansFromDegrees(this->TurnAngle);
+  if (turn > 0.0)
+  {
+    std::vector<vtkIdType> parent(numberOfFaces);
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<std::uint64_t> faceCell(numberOfFaces);
+    std::vector<Vec> centroid(numberOfFaces);
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    {
+      Vec x(0, 0, 0);
+      for (int k = 0; k < 3; ++k)
+      {
+        x = x + Vec(host.GetPoint(host.Triangles[3 * f + k])) * (1.0 / 3.0);
+      }
+      centroid[f] = x;
+      long ijk[3];
+      builder.CellOf(&x.x, ijk);
+      faceCell[f] = vtkRemeshSizeGrid::Key(ijk[0], ijk[1], ijk[2]);
+    }
+    auto smoothPair = [&](vtkIdType e, vtkIdType& f, vtkIdType& g)
+    {
+      if (isLineEdge(e) || host.EdgeFaces.GetRowSize(e) != 2)
+      {
+        return false;
+      }
+      f = host.EdgeFaces.GetRow(e)[0];
+      g = host.EdgeFaces.GetRow(e)[1];
+      return patches.FacePatch[f] == patches.FacePatch[g];
+    };
+    for (vtkIdType e = 0; e < host.GetNumberOfEdges(); ++e)
+    {
+      vtkIdType f, g;
+      if (smoothPair(e, f, g) && faceCell[f] == faceCell[g])
+      {
+        parent[Find(parent, f)] = Find(parent, g);
+      }
+    }
+    std::vector<Vec> normal(numberOfFaces, Vec(0, 0, 0)), where(numberOfFaces, Vec(0, 0, 0));
+    std::vector<double> area(numberOfFaces, 0.0);
+    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    {
+      const vtkIdType root = Find(parent, f);
+      const double a = host.FaceAreas[f];
+      normal[root] = normal[root] + Vec(host.GetFaceNormal(f)) * a;
+      where[root] = where[root] + centroid[f] * a;
+      area[root] += a;
+    }
+    for (vtkIdType e = 0; e < host.GetNumberOfEdges(); ++e)
+    {
+      vtkIdType f, g;
+      if (!smoothPair(e, f, g))
+      {
+        continue;
+      }
+      f = Find(parent, f);
+      g = Find(parent, g);
+      if (f == g || !(area[f] > 0.0) || !(area[g] > 0.0))
+      {
+        continue;
+      }
+      const Vec m = normal[f].Unit(), n = normal[g].Unit();
+      const double phi = std::acos(std::max(-1.0, std::min(1.0, m.Dot(n))));
+      // Over less than half a cell the groups' centroids say little.
+      const double d =
+        std::max(0.5 * cell, (where[f] * (1.0 / area[f]) - where[g] * (1.0 / area[g])).Norm());
+      if (phi * h > turn * d)
+      {
+        addSegment(Vec(host.GetPoint(host.Edges[e][0])), Vec(host.GetPoint(host.Edges[e][1])),
+          turn * d / (phi * h), counts.CurvatureSources);
+      }
+    }
+  }
+
+  // 2. Bent lines: the chords may leave them by ChordTolerance h.
+  if (this->ChordTolerance > 0.0)
+  {
+    const double window = 0.25 * h;
+    for (std::size_t l = 0; l < features.Lines.size(); ++l)
+    {
+      const auto& vertices = features.Lines[l].Vertices;
+      if ((!pruned.empty() && pruned[l]) || vertices.size() < 3)
+      {
+        continue;
+      }
+      std::vector<double> s(vertices.size(), 0.0);
+      for (std::size_t i = 1; i < vertices.size(); ++i)
+      {
+        s[i] = s[i - 1] +
+          (Vec(host.GetPoint(vertices[i])) - Vec(host.GetPoint(vertices[i - 1]))).Norm();
+      }
+      std::size_t back = 0, ahead = 1;
+      for (std::size_t i = 1; i + 1 < vertices.size(); ++i)
+      {
+        while (back + 1 < i && s[i] - s[back + 1] >= window)
+        {
+          ++back;
+        }
+        ahead = std::max(ahead, i + 1);
+        while (ahead + 1 < vertices.size() && s[ahead] - s[i] < window)
+        {
+          ++ahead;
+        }
+        const Vec x(host.GetPoint(vertices[i]));
+        const Vec u = (x - Vec(host.GetPoint(vertices[back]))).Unit();
+        const Vec v = (Vec(host.GetPoint(vertices[ahead])) - x).Unit();
+        const double tau = std::acos(std::max(-1.0, std::min(1.0, u.Dot(v))));
+        const double arc = s[ahead] - s[back];
+        if (tau > 0.0 && arc > 0.0)
+        {
+          const double curvature = 2.0 * tau / arc;
+          addSource(x, std::sqrt(8.0 * this->ChordTolerance / (curvature * h)), counts.LineSources);
+        }
+      }
+    }
+  }
+
+  if (sources.empty())
+  {
+    return nullptr;
+  }
+  // Grading: Dijkstra over the stored nodes from the sources.
+  auto& nodes = builder.Grid->Nodes;
+  using Item = std::pair<float, std::uint64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (const auto& source : sources)
+  {
+    builder.Splat(&source.first.x, source.second, this->Gradation / h);
+  }
+  for (const auto& node : nodes)
+  {
+    if (node.second < 1.0f)
+    {
+      queue.emplace(node.second, node.first);
+    }
+  }
+  const std::uint64_t mask = 0x1FFFFF;
+  const double step = this->Gradation * cell / h;
+  while (!queue.empty())
+  {
+    const Item item = queue.top();
+    queue.pop();
+    const auto here = nodes.find(item.second);
+    if (here == nodes.end() || here->second < item.first)
+    {
+      continue;
+    }
+    const long i = static_cast<long>(item.second & mask);
+    const long j = static_cast<long>((item.second >> 21) & mask);
+    const long k = static_cast<long>((item.second >> 42) & mask);
+    for (int n = 0; n < 27; ++n)
+    {
+      const int di = n % 3 - 1, dj = (n / 3) % 3 - 1, dk = n / 9 - 1;
+      if (n == 13)
+      {
+        continue;
+      }
+      const auto there = nodes.find(vtkRemeshSizeGrid::Key(i + di, j + dj, k + dk));
+      if (there == nodes.end())
+      {
+        continue;
+      }
+      const float candidate =
+        item.first + static_cast<float>(step * std::sqrt(double(di * di + dj * dj + dk * dk)));
+      if (candidate < there->second)
+      {
+        there->second = candidate;
+        queue.emplace(candidate, there->first);
+      }
+    }
+  }
+  // Only what asks for less than the target is kept.
+  for (auto it = nodes.begin(); it != nodes.end();)
+  {
+    it = it->second >= 1.0f ? nodes.erase(it) : std::next(it);
+  }
+  for (const auto& node : nodes)
+  {
+    builder.Grid->SmallestRatio = std::min(builder.Grid->SmallestRatio, double(node.second));
+  }
+  counts.Nodes = static_cast<vtkIdType>(nodes.size());
+  counts.SmallestRatio = builder.Grid->SmallestRatio;
+  return builder.Grid;
+}
