@@ -96,12 +96,14 @@ namespace
 {
 // `input` remeshed at `relative` times its diagonal, without the fidelity
 // measure.
-RemeshTestChecks::Run RemeshAt(vtkPolyData* input, double relative)
+RemeshTestChecks::Run RemeshAt(
+  vtkPolyData* input, double relative, bool adaptive = false, bool fidelity = false)
 {
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
   remesher->SetInputData(input);
   remesher->SetRelativeEdgeLength(relative);
-  remesher->MeasureFidelityOff();
+  remesher->SetAdaptiveSize(adaptive);
+  remesher->SetMeasureFidelity(fidelity);
   return RemeshTestChecks::Update(remesher);
 }
 }
@@ -151,4 +153,32 @@ TEST(SharedData, WingTrailingEdgeIsMeshedByTheFront)
       << "relative edge length " << relative;
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
   }
+}
+
+TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
+{
+  // The DTC hull at h = diagonal / 50: its bilge, bulb and stern curve
+  // tighter than 2 h, so the uniform mesh cuts them (measured: input-to-
+  // output distance 1.1 h) and their edges fold by more than 30 degrees.
+  // With AdaptiveSize the mesh follows them (measured 0.04 h) and keeps to
+  // the size it asks for (measured: 93% of edges in its band).
+  const std::filesystem::path file =
+    std::filesystem::path(DSR_SHARED_DATA_DIR) / "marine" / "DTC_hull_openfoam.stl";
+  if (!std::filesystem::is_regular_file(file))
+  {
+    GTEST_SKIP() << "no " << file;
+  }
+  auto input = RemeshTestShapes::Read(file.string());
+  ASSERT_NE(input, nullptr);
+  const RemeshTestChecks::Run uniform = RemeshAt(input, 0.02, false, true);
+  const RemeshTestChecks::Run adaptive = RemeshAt(input, 0.02, true, true);
+  ASSERT_EQ(uniform.Errors, 0) << uniform.Message;
+  ASSERT_EQ(adaptive.Errors, 0) << adaptive.Message;
+  EXPECT_GT(uniform.Count("DistanceMaxInToOutRelative"), 0.5);
+  EXPECT_LT(adaptive.Count("DistanceMaxInToOutRelative"), 0.15);
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(adaptive.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(adaptive.Mesh));
+  EXPECT_GT(adaptive.Count("EdgesInLocalBand"), 0.9); // measured 0.93
+  EXPECT_GT(adaptive.Count("SizeCurvatureSources"), 0.0);
+  EXPECT_GT(adaptive.Count("MeanQuality"), 0.96);
 }
