@@ -19,6 +19,10 @@ namespace
 {
 using Vec = vtkRemeshVector;
 
+/// Faces in a group from which it averages a scan's noise (fewer: the
+/// facets of a coarse tessellation, whose turns are the geometry).
+constexpr int FineGroup = 4;
+
 /// The grid while it is built: cells h/2 wide, nodes at their corners.
 class GridBuilder
 {
@@ -192,9 +196,11 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
     }
     std::vector<Vec> normal(numberOfFaces, Vec(0, 0, 0)), where(numberOfFaces, Vec(0, 0, 0));
     std::vector<double> area(numberOfFaces, 0.0);
+    std::vector<int> members(numberOfFaces, 0);
     for (vtkIdType f = 0; f < numberOfFaces; ++f)
     {
       const vtkIdType root = Find(parent, f);
+      ++members[root];
       const double a = host.FaceAreas[f];
       normal[root] = normal[root] + Vec(host.GetFaceNormal(f)) * a;
       where[root] = where[root] + centroid[f] * a;
@@ -215,13 +221,20 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
       }
       const Vec m = normal[f].Unit(), n = normal[g].Unit();
       const double phi = std::acos(std::max(-1.0, std::min(1.0, m.Dot(n))));
-      // Over less than half a cell the groups' centroids say little.
-      const double d =
-        std::max(0.5 * cell, (where[f] * (1.0 / area[f]) - where[g] * (1.0 / area[g])).Norm());
+      // The turn happens over twice the distance from the edge to the nearer
+      // group (a narrow strip between wide facets, as round a thin part's
+      // nose, turns over its own width). Groups of many faces (a fine scan)
+      // say little over less than half a cell: their noise.
+      const Vec a(host.GetPoint(host.Edges[e][0])), b(host.GetPoint(host.Edges[e][1]));
+      const Vec middle = (a + b) * 0.5;
+      const double nearest = 2.0 *
+        std::min((where[f] * (1.0 / area[f]) - middle).Norm(),
+          (where[g] * (1.0 / area[g]) - middle).Norm());
+      const bool fine = members[f] >= FineGroup || members[g] >= FineGroup;
+      const double d = std::max(fine ? 0.5 * cell : 1e-3 * cell, nearest);
       if (phi * h > turn * d)
       {
-        addSegment(Vec(host.GetPoint(host.Edges[e][0])), Vec(host.GetPoint(host.Edges[e][1])),
-          turn * d / (phi * h), counts.CurvatureSources);
+        addSegment(a, b, turn * d / (phi * h), counts.CurvatureSources);
       }
     }
   }

@@ -11,10 +11,12 @@
  * - curvature inside a patch: the host faces are grouped per grid cell and
  *   patch (and per edge-connected piece, so the two sides of a thin wall
  *   stay apart); where the mean normals of two neighbouring groups turn by
- *   an angle phi over the distance d between them, an edge may turn the
- *   surface by at most TurnAngle: r = TurnAngle d / (phi h), at the host
- *   edges between the groups. The groups average the noise of a fine scan
- *   over h/2; on a coarse tessellation they are its facets.
+ *   an angle phi over a distance d (twice that from the host edge between
+ *   them to the nearer group's centroid), an edge may turn the surface by
+ *   at most TurnAngle: r = TurnAngle d / (phi h), along that host edge. The
+ *   groups average the noise of a fine scan over h/2 (groups of a few faces
+ *   or more are not compared over less than h/4); on a coarse tessellation
+ *   they are its facets, down to a narrow strip round a thin part's nose.
  * - bent lines: a line whose polyline turns by tau over an arc s (measured
  *   over at least h/4 each side) has curvature k = 2 tau / s; its chords may
  *   leave it by at most ChordTolerance h: r = sqrt(8 ChordTolerance / (k h)).
