@@ -315,8 +315,8 @@ TEST(DiscreteSurfaceRemesher, SharpEdgeOfAWedgeIsMeshedByTheFront)
 TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
 {
   // Tube radius 0.3 at h = 0.15: an edge turns the tube by about 29
-  // degrees, more than the 20 that AdaptiveSize allows. The adaptive mesh is
-  // finer round the tube, follows the input more closely and stays valid.
+  // degrees, three times the 10 allowed here. The adaptive mesh is finer
+  // round the tube, follows the input more closely and stays valid.
   auto torus = RemeshTestShapes::Torus();
   const auto uniform = Remesh(torus, 0.04);
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
@@ -324,6 +324,7 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
   remesher->SetRelativeEdgeLength(0.04);
   remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   remesher->AdaptiveSizeOn();
+  remesher->SetCurvatureAngle(10.0);
   const auto adaptive = RemeshTestChecks::Update(remesher);
   ExpectValidClosedMesh(uniform, torus, 0);
   ExpectValidClosedMesh(adaptive, torus, 0);
@@ -331,7 +332,7 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
   EXPECT_EQ(adaptive.Count("SizeAdaptive"), 1.0);
   EXPECT_GT(adaptive.Count("SizeCurvatureSources"), 0.0);
   EXPECT_GT(adaptive.Mesh->GetNumberOfCells(), 1.5 * uniform.Mesh->GetNumberOfCells());
-  EXPECT_LT(adaptive.Count("DistanceMaxInToOut"), 0.75 * uniform.Count("DistanceMaxInToOut"));
+  EXPECT_LT(adaptive.Count("DistanceMaxInToOut"), 0.5 * uniform.Count("DistanceMaxInToOut"));
   // The edges follow the size asked for, not the target.
   EXPECT_GT(adaptive.Count("EdgesInLocalBand"), 0.9);
   EXPECT_LT(adaptive.Count("EdgesInBand"), adaptive.Count("EdgesInLocalBand"));
