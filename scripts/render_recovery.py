@@ -28,16 +28,12 @@ import sys
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "build", "lib", "python3", "dist-packages"))
 sys.path.insert(0, os.path.join(REPO, "bench"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import discrete_surface_remesher as dsr  # noqa: E402
-import vtkmodules.vtkRenderingFreeType  # noqa: E402,F401  (text)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (the render window factory)
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkFiltersCore import vtkPolyDataNormals  # noqa: E402
-from vtkmodules.vtkIOImage import vtkPNGWriter  # noqa: E402
-from vtkmodules.vtkRenderingCore import (  # noqa: E402
-    vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
 from recovery_convergence import Torus, torus_input  # noqa: E402  (the same inputs as the benchmark)
+from render_common import has_display, panel, window_of, write_png  # noqa: E402
 
 
 def remesh(surface, h, mode):
@@ -51,42 +47,6 @@ def remesh(surface, h, mode):
     return remesher.GetOutput()
 
 
-def panel(window, mesh, viewport, label):
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(mesh)
-    normals.SplittingOff()
-    normals.ComputePointNormalsOn()
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(normals.GetOutputPort())
-    mapper.ScalarVisibilityOff()
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    prop = actor.GetProperty()
-    prop.SetInterpolationToGouraud()
-    prop.SetColor(0.85, 0.78, 0.62)
-    prop.SetSpecular(0.6)
-    prop.SetSpecularPower(40.0)
-    renderer = vtkRenderer()
-    renderer.SetViewport(*viewport)
-    renderer.SetBackground(1.0, 1.0, 1.0)
-    renderer.AddActor(actor)
-    text = vtkTextActor()
-    text.SetInput(label)
-    text.GetTextProperty().SetFontSize(20)
-    text.GetTextProperty().SetColor(0.1, 0.1, 0.1)
-    text.SetPosition(12, 12)
-    renderer.AddViewProp(text)
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0.0, -3.2, 2.2)
-    camera.SetFocalPoint(0.0, 0.0, 0.0)
-    camera.SetViewUp(0.0, 0.0, 1.0)
-    renderer.ResetCamera()
-    camera.Zoom(1.5)
-    renderer.ResetCameraClippingRange()
-    window.AddRenderer(renderer)
-    return renderer
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default=os.path.join(REPO, "doc", "recovery_torus.png"))
@@ -95,10 +55,7 @@ def main(argv=None):
     parser.add_argument("--size", default="1200x520")
     args = parser.parse_args(argv)
     width, height = (int(v) for v in args.size.lower().split("x"))
-    if not os.environ.get("DISPLAY"):
-        # Debian's VTK 9.1 renders through X only (no EGL / OSMesa window).
-        print("render_recovery: no DISPLAY; run it as xvfb-run -a /usr/bin/python3 %s" % sys.argv[0],
-              file=sys.stderr)
+    if not has_display(sys.argv[0]):
         return 1
     surface = torus_input(args.resolution)
     exact = Torus(1.0, 0.25)
@@ -106,26 +63,14 @@ def main(argv=None):
     meshes = [(remesh(surface, h, mode), name) for mode, name in
               ((dsr.vtkDiscreteSurfaceRemesher.RECOVERY_NONE, "none"),
                (dsr.vtkDiscreteSurfaceRemesher.RECOVERY_CUBIC, "cubic"))]
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(width, height)
-    window.SetMultiSamples(8)
+    window = window_of(width, height)
     for index, (mesh, name) in enumerate(meshes):
         distance = exact.distance(vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)).max()
         label = "recovery %s: max distance to the torus %.2g\n%d triangles, h = %.3g" % (
             name, distance, mesh.GetNumberOfPolys(), h)
         panel(window, mesh, (0.5 * index, 0.0, 0.5 * (index + 1), 1.0), label)
         print(label.replace("\n", ", "))
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.Update()
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    writer = vtkPNGWriter()
-    writer.SetFileName(args.out)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
-    print("wrote %s (%d bytes)" % (args.out, os.path.getsize(args.out)))
+    write_png(window, args.out)
     return 0
 
 
