@@ -8,12 +8,14 @@
 #include "vtkRemeshVector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace
 {
@@ -52,7 +54,7 @@ public:
     this->CellOf(x, ijk);
     for (int k = 0; k < 8; ++k)
     {
-      this->Grid->Nodes.emplace(
+      this->Grid->Nodes.try_emplace(
         vtkRemeshSizeGrid::Key(ijk[0] + (k & 1), ijk[1] + ((k >> 1) & 1), ijk[2] + ((k >> 2) & 1)),
         1.0f);
     }
@@ -110,7 +112,13 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
   {
     return nullptr;
   }
-  const double cell = 0.5 * h;
+  // Cells h/2 wide, fewer than 2^21 - 8 along any axis (the grid's keys).
+  double extent = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    extent = std::max(extent, host.Bounds[2 * c + 1] - host.Bounds[2 * c]);
+  }
+  const double cell = std::max(0.5 * h, extent / 2.0e6);
   const double floor = std::max(1e-3, std::min(1.0, this->Floor));
   GridBuilder builder(host.Bounds, cell);
   std::vector<std::pair<Vec, double>> sources;
@@ -136,24 +144,6 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
     const vtkIdType line = features.EdgeLine[e];
     return line >= 0 && (pruned.empty() || !pruned[line]);
   };
-
-  // The cells that the surface passes through.
-  for (vtkIdType f = 0; f < numberOfFaces; ++f)
-  {
-    const Vec a(host.GetPoint(host.Triangles[3 * f]));
-    const Vec b(host.GetPoint(host.Triangles[3 * f + 1]));
-    const Vec c(host.GetPoint(host.Triangles[3 * f + 2]));
-    const double longest = std::max({ (b - a).Norm(), (c - b).Norm(), (a - c).Norm() });
-    const int n = std::max(1, static_cast<int>(std::ceil(longest / (0.5 * cell))));
-    for (int i = 0; i <= n; ++i)
-    {
-      for (int j = 0; i + j <= n; ++j)
-      {
-        const Vec x = a + (b - a) * (static_cast<double>(i) / n) + (c - a) * (static_cast<double>(j) / n);
-        builder.Touch(&x.x);
-      }
-    }
-  }
 
   // 1. Curvature inside patches, between groups of faces (per cell, patch
   // and edge-connected piece).
@@ -285,6 +275,122 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
   if (sources.empty())
   {
     return nullptr;
+  }
+  // The cells that the surface passes through, where a source may reach:
+  // coarse cells as wide as that reach, round the sources, tell which
+  // pieces of the host faces are rasterised (a size that nothing asks for
+  // costs nothing).
+  const double reach = h + (1.0 - floor) * h / std::max(1e-3, this->Gradation);
+  std::unordered_set<std::uint64_t> nearSources;
+  auto coarseOf = [&](const double* x, long ijk[3])
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ijk[c] = static_cast<long>(std::floor((x[c] - builder.Grid->Origin[c]) / reach));
+    }
+  };
+  for (const auto& source : sources)
+  {
+    long ijk[3];
+    coarseOf(&source.first.x, ijk);
+    for (int k = 0; k < 27; ++k)
+    {
+      nearSources.insert(
+        vtkRemeshSizeGrid::Key(ijk[0] + k % 3 - 1, ijk[1] + (k / 3) % 3 - 1, ijk[2] + k / 9 - 1));
+    }
+  }
+  // 1 if a coarse cell of the piece's box is near a source, 2 if the box
+  // spans too many coarse cells to tell (it is split first), 0 if far.
+  auto nearOrLarge = [&](const std::array<Vec, 3>& piece) -> int
+  {
+    long low[3], high[3];
+    const Vec lo(std::min({ piece[0].x, piece[1].x, piece[2].x }),
+      std::min({ piece[0].y, piece[1].y, piece[2].y }),
+      std::min({ piece[0].z, piece[1].z, piece[2].z }));
+    const Vec hi(std::max({ piece[0].x, piece[1].x, piece[2].x }),
+      std::max({ piece[0].y, piece[1].y, piece[2].y }),
+      std::max({ piece[0].z, piece[1].z, piece[2].z }));
+    coarseOf(&lo.x, low);
+    coarseOf(&hi.x, high);
+    if ((high[0] - low[0] + 1) * (high[1] - low[1] + 1) * (high[2] - low[2] + 1) > 27)
+    {
+      return 2;
+    }
+    for (long i = low[0]; i <= high[0]; ++i)
+    {
+      for (long j = low[1]; j <= high[1]; ++j)
+      {
+        for (long k = low[2]; k <= high[2]; ++k)
+        {
+          if (nearSources.count(vtkRemeshSizeGrid::Key(i, j, k)))
+          {
+            return 1;
+          }
+        }
+      }
+    }
+    return 0;
+  };
+  // Longest-edge bisection down to pieces less than a cell long, far pieces
+  // dropped on the way: the cost follows the area near the sources.
+  struct Piece
+  {
+    std::array<Vec, 3> X;
+    bool Near; ///< known to be near a source: no more checks
+  };
+  std::vector<Piece> pieces;
+  for (vtkIdType f = 0; f < numberOfFaces; ++f)
+  {
+    pieces.push_back({ { { Vec(host.GetPoint(host.Triangles[3 * f])),
+                         Vec(host.GetPoint(host.Triangles[3 * f + 1])),
+                         Vec(host.GetPoint(host.Triangles[3 * f + 2])) } },
+      false });
+    while (!pieces.empty())
+    {
+      const std::array<Vec, 3> piece = pieces.back().X;
+      bool near = pieces.back().Near;
+      pieces.pop_back();
+      if (!near)
+      {
+        const int check = nearOrLarge(piece);
+        if (check == 0)
+        {
+          continue;
+        }
+        near = check == 1;
+      }
+      int longest = 0;
+      double length = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double l = (piece[(k + 1) % 3] - piece[k]).Norm();
+        if (l > length)
+        {
+          length = l;
+          longest = k;
+        }
+      }
+      if (length < cell)
+      {
+        // Less than a cell: its corners and centroid are in, or next to,
+        // every cell it passes through (whose nodes those share).
+        for (const Vec& x : piece)
+        {
+          builder.Touch(&x.x);
+        }
+        const Vec centroid = (piece[0] + piece[1] + piece[2]) * (1.0 / 3.0);
+        builder.Touch(&centroid.x);
+        continue;
+      }
+      const Vec& p = piece[longest];
+      const Vec& q = piece[(longest + 1) % 3];
+      const Vec& r = piece[(longest + 2) % 3];
+      const Vec middle = (p + q) * 0.5;
+      // Pieces of a near piece shorter than a coarse cell stay near it.
+      const bool keep = near && length < reach;
+      pieces.push_back({ { { p, middle, r } }, keep });
+      pieces.push_back({ { { middle, q, r } }, keep });
+    }
   }
   // Grading: Dijkstra over the stored nodes from the sources.
   auto& nodes = builder.Grid->Nodes;

@@ -158,7 +158,7 @@ CHECKS = ("triangles", "manifold", "oriented", "boundary", "euler", "degenerate"
           "flipped")
 CHECKER = "dsr-check-intersections"  # next to the tool
 RECOVERY_MODES = ("none", "closest-point", "quadratic", "cubic")
-SPEED_TIMINGS = ("prepare", "features", "lines", "mesh", "improvement", "assembly")
+SPEED_TIMINGS = ("prepare", "features", "sizing", "lines", "mesh", "improvement", "assembly")
 DEGENERATE_AREA = 1e-12  # times h^2
 FEATURE_ANGLE = 30.0  # degrees, for the sharp edges of input and output
 MAX_SAMPLES = 20000  # per distance measurement
