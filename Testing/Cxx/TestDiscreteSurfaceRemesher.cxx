@@ -277,6 +277,15 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
   EXPECT_EQ(remesher->GetMinimumAngle(), 60.0);
   remesher->GenerateHostFaceIdsOn();
   EXPECT_TRUE(remesher->GetGenerateHostFaceIds());
+  EXPECT_FALSE(remesher->GetAdaptiveSize());
+  remesher->AdaptiveSizeOn();
+  EXPECT_TRUE(remesher->GetAdaptiveSize());
+  EXPECT_EQ(remesher->GetCurvatureAngle(), 20.0);
+  remesher->SetCurvatureAngle(0.0); // clamped
+  EXPECT_EQ(remesher->GetCurvatureAngle(), 1.0);
+  EXPECT_EQ(remesher->GetSizeGradation(), 0.3);
+  remesher->SetSizeGradation(10.0); // clamped
+  EXPECT_EQ(remesher->GetSizeGradation(), 2.0);
   std::ostringstream text;
   remesher->Print(text);
   for (const char* name : { "TargetEdgeLength",
@@ -289,7 +298,10 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
          "MinimumAngle",
          "OutputPointsPrecision",
          "GeneratePatchIds",
-         "GenerateHostFaceIds" })
+         "GenerateHostFaceIds",
+         "AdaptiveSize",
+         "CurvatureAngle",
+         "SizeGradation" })
   {
     EXPECT_NE(text.str().find(name), std::string::npos) << name;
   }
@@ -338,4 +350,42 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
   EXPECT_LT(adaptive.Count("EdgesInBand"), adaptive.Count("EdgesInLocalBand"));
   EXPECT_GT(adaptive.Count("MeanQuality"), 0.95);
   EXPECT_EQ(uniform.Count("EdgesInLocalBand"), uniform.Count("EdgesInBand"));
+}
+
+TEST(DiscreteSurfaceRemesher, AdaptiveSizeAndCubicRecoveryTogether)
+{
+  // The thin torus (ring 1, tube 0.3, 48 x 16 facets) at h = 0.15: the
+  // adaptive mesh with cubic recovery lies far closer to the exact torus
+  // than the uniform one on the facets (measured with surface-remesh:
+  // 0.00015 against 0.0094, the facets' own chord error), and the recovery
+  // flips nothing.
+  auto torus = RemeshTestShapes::Torus();
+  auto farthest = [](vtkPolyData* mesh)
+  {
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      mesh->GetPoint(i, x);
+      const double ring = std::sqrt(x[0] * x[0] + x[1] * x[1]) - 1.0;
+      worst = std::max(worst, std::fabs(std::sqrt(ring * ring + x[2] * x[2]) - 0.3));
+    }
+    return worst;
+  };
+  const auto uniform = Remesh(torus, 0.04);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(torus);
+  remesher->SetRelativeEdgeLength(0.04);
+  remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  remesher->AdaptiveSizeOn();
+  remesher->SetRecoveryModeToCubic();
+  const auto both = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(both.Errors, 0) << both.Message;
+  EXPECT_EQ(RemeshTestChecks::CountBoundaryEdges(both.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(both.Mesh));
+  EXPECT_EQ(EulerCharacteristic(both.Mesh), 0);
+  EXPECT_EQ(both.Count("RecoveryBadTriangles"), 0.0);
+  EXPECT_EQ(both.Count("RecoveryIntersectingPairs"), 0.0);
+  EXPECT_GT(both.Count("RecoveryMovedPoints"), 0.0);
+  EXPECT_LT(farthest(both.Mesh), 0.1 * farthest(uniform.Mesh));
 }
