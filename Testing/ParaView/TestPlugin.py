@@ -33,6 +33,18 @@ def main(plugin, bracket):
     quality = mesh.GetFieldData().GetArray("MeanQuality").GetValue(0)
     check(quality > 0.9, "sphere remeshed: MeanQuality %.3f" % quality)
 
+    # Adaptive Size reaches the filter: 5 degrees per edge refines the sphere.
+    check(remesher.AdaptiveSize == 0 and remesher.CurvatureAngle == 20.0,
+          "remesher defaults: AdaptiveSize off, CurvatureAngle 20")
+    uniform = mesh.GetNumberOfCells()
+    remesher.AdaptiveSize = 1
+    remesher.CurvatureAngle = 5.0
+    remesher.UpdatePipeline()
+    mesh = servermanager.Fetch(remesher)
+    adaptive = mesh.GetFieldData().GetArray("SizeAdaptive").GetValue(0)
+    check(adaptive == 1 and mesh.GetNumberOfCells() > 2 * uniform,
+          "sphere remeshed with Adaptive Size: %d cells against %d" % (mesh.GetNumberOfCells(), uniform))
+
     reader = OpenDataFile(bracket)
     features = features_type(Input=reader)
     features.UpdatePipeline()

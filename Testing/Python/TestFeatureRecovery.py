@@ -67,7 +67,19 @@ def main():
     remesher.Update()
     check(field(remesher.GetOutput(), "RecoveryMovedPoints") > 0, "cubic recovery moved points")
 
-    passed = 14 - len(failures)
+    # Adaptive size: 5 degrees per edge asks for less than h on this sphere.
+    uniform = remesher.GetOutput().GetNumberOfPolys()
+    remesher.SetRecoveryModeToNone()
+    remesher.AdaptiveSizeOn()
+    remesher.SetCurvatureAngle(5.0)
+    remesher.Update()
+    adaptive = remesher.GetOutput()
+    check(field(adaptive, "SizeAdaptive") == 1 and field(adaptive, "SizeCurvatureSources") > 0,
+          "adaptive size on, from the curvature")
+    check(adaptive.GetNumberOfPolys() > 2 * uniform,
+          "adaptive size: %d triangles against %d" % (adaptive.GetNumberOfPolys(), uniform))
+
+    passed = 16 - len(failures)
     print(f"{passed} passed, {len(failures)} failed")
     return 1 if failures else 0
 
