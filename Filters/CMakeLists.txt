@@ -27,6 +27,7 @@ set(private_classes
 set(private_headers
   vtkRemeshEdgeSet.h
   vtkRemeshTypes.h
+  vtkRemeshUnionFind.h
   vtkRemeshVector.h)
 
 vtk_module_add_module(DiscreteSurfaceRemesher::Filters

@@ -30,6 +30,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkRemeshUnionFind.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
@@ -78,32 +79,6 @@ void RadixSort(std::vector<BucketedPoint>& items)
       buffer[histogram[(item.Key >> shift) & 0x7fff]++] = item;
     }
     items.swap(buffer);
-  }
-}
-
-//------------------------------------------------------------------------------
-vtkIdType FindRoot(std::vector<vtkIdType>& parent, vtkIdType i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-//------------------------------------------------------------------------------
-void Unite(std::vector<vtkIdType>& parent, vtkIdType a, vtkIdType b)
-{
-  a = FindRoot(parent, a);
-  b = FindRoot(parent, b);
-  if (a < b)
-  {
-    parent[b] = a;
-  }
-  else if (b < a)
-  {
-    parent[a] = b;
   }
 }
 
@@ -314,7 +289,7 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
             {
               if (Distance2(p, points.data() + 3 * leaders[m]) <= tolerance2)
               {
-                Unite(parent, id, leaders[m]);
+                vtkRemeshUnite(parent, id, leaders[m]);
               }
             }
           }
@@ -326,7 +301,7 @@ std::vector<vtkIdType> MergePoints(const std::vector<double>& points,
   {
     if (finite[i])
     {
-      parent[i] = FindRoot(parent, leaderOf[i]);
+      parent[i] = vtkRemeshFindRoot(parent, leaderOf[i]);
     }
   }
   return parent;

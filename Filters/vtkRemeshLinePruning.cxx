@@ -3,6 +3,7 @@
 #include "vtkRemeshLinePruning.h"
 
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshUnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,15 +50,6 @@ vtkIdType vtkRemeshLinePruning::Execute(const vtkRemeshHostSurface& host,
   {
     parent[l] = static_cast<vtkIdType>(l);
   }
-  auto find = [&](vtkIdType l)
-  {
-    while (parent[l] != l)
-    {
-      parent[l] = parent[parent[l]];
-      l = parent[l];
-    }
-    return l;
-  };
   std::unordered_map<vtkIdType, vtkIdType> lineAtVertex;
   for (std::size_t l = 0; l < count; ++l)
   {
@@ -76,7 +68,8 @@ vtkIdType vtkRemeshLinePruning::Execute(const vtkRemeshHostSurface& host,
       }
       else
       {
-        parent[find(static_cast<vtkIdType>(l))] = find(it->second);
+        parent[vtkRemeshFindRoot(parent, static_cast<vtkIdType>(l))] =
+          vtkRemeshFindRoot(parent, it->second);
       }
     }
   }
@@ -85,7 +78,7 @@ vtkIdType vtkRemeshLinePruning::Execute(const vtkRemeshHostSurface& host,
   for (std::size_t l = 0; l < count; ++l)
   {
     const auto& line = features.Lines[l];
-    const vtkIdType root = find(static_cast<vtkIdType>(l));
+    const vtkIdType root = vtkRemeshFindRoot(parent, static_cast<vtkIdType>(l));
     clusterLength[root] += lengths[l];
     const bool inside = line.Internal && line.Kind == vtkRemeshEdgeKind::Ridge;
     auto it = clusterInside.find(root);
@@ -93,7 +86,7 @@ vtkIdType vtkRemeshLinePruning::Execute(const vtkRemeshHostSurface& host,
   }
   for (std::size_t l = 0; l < count; ++l)
   {
-    const vtkIdType root = find(static_cast<vtkIdType>(l));
+    const vtkIdType root = vtkRemeshFindRoot(parent, static_cast<vtkIdType>(l));
     if (clusterInside[root] && clusterLength[root] < length)
     {
       pruned[l] = 1;

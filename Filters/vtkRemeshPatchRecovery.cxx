@@ -17,6 +17,7 @@
 #include "vtkRemeshPatchRecovery.h"
 
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshUnionFind.h"
 
 #include <algorithm>
 #include <numeric>
@@ -209,14 +210,6 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(const vtkRemeshHostSurface& hos
   {
     std::vector<vtkIdType> parent(patches.NumberOfPatches);
     std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](vtkIdType i)
-    {
-      while (parent[i] != i)
-      {
-        i = parent[i] = parent[parent[i]];
-      }
-      return i;
-    };
     patches.NumberOfComponents = patches.NumberOfPatches;
     for (vtkIdType edge = 0; edge < host.GetNumberOfEdges(); ++edge)
     {
@@ -227,8 +220,8 @@ vtkRemeshPatches vtkRemeshPatchRecovery::Execute(const vtkRemeshHostSurface& hos
       const vtkIdType* faces = host.EdgeFaces.GetRow(edge);
       for (vtkIdType i = 1; i < host.EdgeFaces.GetRowSize(edge); ++i)
       {
-        const vtkIdType a = root(patches.FacePatch[faces[0]]);
-        const vtkIdType b = root(patches.FacePatch[faces[i]]);
+        const vtkIdType a = vtkRemeshFindRoot(parent, patches.FacePatch[faces[0]]);
+        const vtkIdType b = vtkRemeshFindRoot(parent, patches.FacePatch[faces[i]]);
         if (a != b)
         {
           parent[std::max(a, b)] = std::min(a, b);

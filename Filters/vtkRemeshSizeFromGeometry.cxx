@@ -5,6 +5,7 @@
 #include "vtkMath.h"
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshSizingField.h"
+#include "vtkRemeshUnionFind.h"
 #include "vtkRemeshVector.h"
 
 #include <algorithm>
@@ -83,17 +84,6 @@ public:
 
   std::shared_ptr<vtkRemeshSizeGrid> Grid;
 };
-
-/// Union-find over the host faces.
-vtkIdType Find(std::vector<vtkIdType>& parent, vtkIdType f)
-{
-  while (parent[f] != f)
-  {
-    parent[f] = parent[parent[f]];
-    f = parent[f];
-  }
-  return f;
-}
 
 } // namespace
 
@@ -181,7 +171,7 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
       vtkIdType f, g;
       if (smoothPair(e, f, g) && faceCell[f] == faceCell[g])
       {
-        parent[Find(parent, f)] = Find(parent, g);
+        parent[vtkRemeshFindRoot(parent, f)] = vtkRemeshFindRoot(parent, g);
       }
     }
     std::vector<Vec> normal(numberOfFaces, Vec(0, 0, 0)), where(numberOfFaces, Vec(0, 0, 0));
@@ -189,7 +179,7 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
     std::vector<int> members(numberOfFaces, 0);
     for (vtkIdType f = 0; f < numberOfFaces; ++f)
     {
-      const vtkIdType root = Find(parent, f);
+      const vtkIdType root = vtkRemeshFindRoot(parent, f);
       ++members[root];
       const double a = host.FaceAreas[f];
       normal[root] = normal[root] + Vec(host.GetFaceNormal(f)) * a;
@@ -203,8 +193,8 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
       {
         continue;
       }
-      f = Find(parent, f);
-      g = Find(parent, g);
+      f = vtkRemeshFindRoot(parent, f);
+      g = vtkRemeshFindRoot(parent, g);
       if (f == g || !(area[f] > 0.0) || !(area[g] > 0.0))
       {
         continue;
