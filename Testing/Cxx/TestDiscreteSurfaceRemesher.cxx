@@ -13,6 +13,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
 #include <gtest/gtest.h>
@@ -34,6 +35,18 @@ Remeshed Remesh(vtkPolyData* input, double relative, int smoothing = 3)
   remesher->SetRelativeEdgeLength(relative);
   remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   return RemeshTestChecks::Update(remesher);
+}
+
+// A remesher of `input` at `relative` with AdaptiveSize on (default
+// smoothing), for the caller to set more before Update.
+vtkSmartPointer<vtkDiscreteSurfaceRemesher> AdaptiveRemesher(vtkPolyData* input, double relative)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(relative);
+  remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  remesher->AdaptiveSizeOn();
+  return remesher.Get();
 }
 
 // V - E + F of a triangulation.
@@ -331,11 +344,7 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
   // round the tube, follows the input more closely and stays valid.
   auto torus = RemeshTestShapes::Torus();
   const auto uniform = Remesh(torus, 0.04);
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(torus);
-  remesher->SetRelativeEdgeLength(0.04);
-  remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  remesher->AdaptiveSizeOn();
+  auto remesher = AdaptiveRemesher(torus, 0.04);
   remesher->SetCurvatureAngle(10.0);
   const auto adaptive = RemeshTestChecks::Update(remesher);
   ExpectValidClosedMesh(uniform, torus, 0);
@@ -373,11 +382,7 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeAndCubicRecoveryTogether)
     return worst;
   };
   const auto uniform = Remesh(torus, 0.04);
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(torus);
-  remesher->SetRelativeEdgeLength(0.04);
-  remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  remesher->AdaptiveSizeOn();
+  auto remesher = AdaptiveRemesher(torus, 0.04);
   remesher->SetRecoveryModeToCubic();
   const auto both = RemeshTestChecks::Update(remesher);
   ASSERT_EQ(both.Errors, 0) << both.Message;

@@ -10,6 +10,8 @@
 
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
@@ -96,6 +98,20 @@ namespace
 {
 // `input` remeshed at `relative` times its diagonal, without the fidelity
 // measure.
+// The shared-data surface at `relative` (below the shared data folder) in
+// `input`: the test is skipped when the file is absent and fails when it
+// cannot be read; `input` stays null in both cases.
+void ReadSharedSurface(const std::string& relative, vtkSmartPointer<vtkPolyData>& input)
+{
+  const std::filesystem::path file = std::filesystem::path(DSR_SHARED_DATA_DIR) / relative;
+  if (!std::filesystem::is_regular_file(file))
+  {
+    GTEST_SKIP() << "no " << file;
+  }
+  input = RemeshTestShapes::Read(file.string());
+  ASSERT_NE(input, nullptr) << file;
+}
+
 RemeshTestChecks::Run RemeshAt(
   vtkPolyData* input, double relative, bool adaptive = false, bool fidelity = false)
 {
@@ -113,14 +129,12 @@ TEST(SharedData, FootbonesStayEdgeManifold)
   // Small patches of the footbones scan that share all of their boundary
   // (two sheets of a flattened part) must not both take the same chord
   // between two of its points: four triangles would meet on it.
-  const std::filesystem::path file =
-    std::filesystem::path(DSR_SHARED_DATA_DIR) / "medical" / "footbones_vtk.ply";
-  if (!std::filesystem::is_regular_file(file))
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("medical/footbones_vtk.ply", input);
+  if (!input)
   {
-    GTEST_SKIP() << "no " << file;
+    return; // skipped or failed
   }
-  auto input = RemeshTestShapes::Read(file.string());
-  ASSERT_NE(input, nullptr);
   for (double relative : { 0.01, 0.02 })
   {
     const RemeshTestChecks::Run result = RemeshAt(input, relative);
@@ -136,14 +150,12 @@ TEST(SharedData, WingTrailingEdgeIsMeshedByTheFront)
   // than h over several h: the holes left at it on either side must close
   // as holes of their own side (measured before: the front failed at both
   // sizes and the patch went to the local remesher, smallest angle 0.01).
-  const std::filesystem::path file =
-    std::filesystem::path(DSR_SHARED_DATA_DIR) / "aero" / "wing_5degrees_openfoam.obj";
-  if (!std::filesystem::is_regular_file(file))
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("aero/wing_5degrees_openfoam.obj", input);
+  if (!input)
   {
-    GTEST_SKIP() << "no " << file;
+    return; // skipped or failed
   }
-  auto input = RemeshTestShapes::Read(file.string());
-  ASSERT_NE(input, nullptr);
   for (double relative : { 0.01, 0.02 })
   {
     const RemeshTestChecks::Run result = RemeshAt(input, relative);
@@ -162,14 +174,12 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
   // output distance 1.1 h) and their edges fold by more than 30 degrees.
   // With AdaptiveSize the mesh follows them (measured 0.04 h) and keeps to
   // the size it asks for (measured: 93% of edges in its band).
-  const std::filesystem::path file =
-    std::filesystem::path(DSR_SHARED_DATA_DIR) / "marine" / "DTC_hull_openfoam.stl";
-  if (!std::filesystem::is_regular_file(file))
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("marine/DTC_hull_openfoam.stl", input);
+  if (!input)
   {
-    GTEST_SKIP() << "no " << file;
+    return; // skipped or failed
   }
-  auto input = RemeshTestShapes::Read(file.string());
-  ASSERT_NE(input, nullptr);
   const RemeshTestChecks::Run uniform = RemeshAt(input, 0.02, false, true);
   const RemeshTestChecks::Run adaptive = RemeshAt(input, 0.02, true, true);
   ASSERT_EQ(uniform.Errors, 0) << uniform.Message;
