@@ -570,13 +570,6 @@ int main(int argc, char* argv[])
       report.Set("quality", "maximum_angle", count("MaximumAngle"));
       report.Set("quality", "edges_in_band", count("EdgesInBand"));
       report.Set("quality", "edges_in_local_band", count("EdgesInLocalBand"));
-      report.Set("sizing", "adaptive", count("SizeAdaptive") > 0.0 ? "on" : "off");
-      report.Set("sizing", "curvature_angle", options.CurvatureAngle);
-      report.Set("sizing", "gradation", options.SizeGradation);
-      report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));
-      report.Set("sizing", "line_sources", count("SizeLineSources"));
-      report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
-      report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));
       report.Set(
         "quality", "minimum_angle_away_from_corners", count("MinimumAngleAwayFromCorners"));
       report.Set(
@@ -584,6 +577,13 @@ int main(int argc, char* argv[])
       report.Set("quality", "small_angle_triangles", count("SmallAngleTriangles"));
       report.Set(
         "quality", "small_angle_triangles_at_corners", count("SmallAngleTrianglesAtCorners"));
+      report.Set("sizing", "adaptive", count("SizeAdaptive") > 0.0 ? "on" : "off");
+      report.Set("sizing", "curvature_angle", options.CurvatureAngle);
+      report.Set("sizing", "gradation", options.SizeGradation);
+      report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));
+      report.Set("sizing", "line_sources", count("SizeLineSources"));
+      report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
+      report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));
       report.Set("recovery", "mode", options.Recovery);
       report.Set("recovery", "moved_points", count("RecoveryMovedPoints"));
       report.Set("recovery", "undone_points", count("RecoveryUndonePoints"));
