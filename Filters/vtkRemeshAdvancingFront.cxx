@@ -175,6 +175,20 @@ public:
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
   std::size_t LiveSides() const { return this->LiveCount; }
+  /// Appends the points of the live sides that are not interior points.
+  void AppendStuckLinePoints(std::vector<vtkIdType>& out) const
+  {
+    for (int id : this->LiveSideIds())
+    {
+      for (const int p : { this->Sides[id].A, this->Sides[id].B })
+      {
+        if (this->IsLinePoint(this->Locals[p].Global))
+        {
+          out.push_back(this->Locals[p].Global);
+        }
+      }
+    }
+  }
 
 private:
   struct Side
@@ -607,6 +621,41 @@ public:
     return !loopSides.empty();
   }
   void DropStaleSides();
+  /// Removes from a closed loop (points, and the sides that leave them) every
+  /// spike: a side x -> b followed by b -> x where b has no other live side.
+  /// The removed sides go to `spikes`.
+  void PruneSpikes(std::vector<int>& loop,
+    std::vector<int>& loopSides,
+    std::vector<int>& spikes) const
+  {
+    bool found = true;
+    while (found && loopSides.size() > 3)
+    {
+      found = false;
+      const std::size_t count = loopSides.size();
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        const std::size_t j = (i + 1) % count;
+        const Side& out = this->Sides[loopSides[i]];
+        const Side& back = this->Sides[loopSides[j]];
+        if (out.A != back.B || out.B != back.A || this->Locals[out.B].Degree != 2)
+        {
+          continue;
+        }
+        spikes.push_back(loopSides[i]);
+        spikes.push_back(loopSides[j]);
+        // loop[k] is where loopSides[k] starts: x at i, the tip b at j (x
+        // goes on at j + 1).
+        for (const std::size_t k : { std::max(i, j), std::min(i, j) })
+        {
+          loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+          loopSides.erase(loopSides.begin() + static_cast<std::ptrdiff_t>(k));
+        }
+        found = true;
+        break;
+      }
+    }
+  }
   /// The smooth normal of the host under the midpoint of a side (F5's).
   Vec SideNormal(int side)
   {
@@ -1668,6 +1717,15 @@ std::string Front::CloseHoles(std::size_t largest)
       ++this->Stats.DroppedDanglingLines;
       continue;
     }
+    // At the end, a dangling line the mesh closed over may still stick into
+    // a larger hole as a spike: out along an edge and back, with nothing
+    // else at its tip. The hole is closed without it (the line's end is given
+    // up there, as above).
+    std::vector<int> spikes;
+    if (closed && largest == static_cast<std::size_t>(-1))
+    {
+      this->PruneSpikes(loop, loopSides, spikes);
+    }
     bool stale = false;
     for (int loopSide : loopSides)
     {
@@ -1826,6 +1884,17 @@ std::string Front::CloseHoles(std::size_t largest)
       {
         this->KillSide(closedSide);
       }
+      for (int spike : spikes)
+      {
+        const vtkIdType a = this->Locals[this->Sides[spike].A].Global;
+        const vtkIdType b = this->Locals[this->Sides[spike].B].Global;
+        if (this->LineEdges.Contains(EdgeKey(std::min(a, b), std::max(a, b))))
+        {
+          this->Dropped.push_back({ { a, b } });
+        }
+        this->KillSide(spike);
+      }
+      this->Stats.DroppedDanglingLines += spikes.empty() ? 0 : 1;
     }
     else
     {
@@ -2023,10 +2092,21 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     ++counts.Reopened;
   }
   dump("final");
-  problem = state.CloseHoles(static_cast<std::size_t>(-1));
+  // Closing one hole may free another (a spike whose tip it shared): again
+  // while that helps.
+  std::size_t live = state.LiveSides() + 1;
+  while (state.LiveSides() > 0 && state.LiveSides() < live)
+  {
+    live = state.LiveSides();
+    problem = state.CloseHoles(static_cast<std::size_t>(-1));
+  }
   dump("unclosed");
   if (!problem.empty())
   {
+    if (this->StuckLinePoints)
+    {
+      state.AppendStuckLinePoints(*this->StuckLinePoints);
+    }
     return { false, problem };
   }
   vtkRemeshStatus checked =

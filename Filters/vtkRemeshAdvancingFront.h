@@ -49,6 +49,7 @@ public:
     vtkIdType EarClipped = 0;           ///< triangles made by the final hole closing
     vtkIdType Reopened = 0;             ///< times triangles around a stuck front were removed
     vtkIdType DroppedDanglingLines = 0; ///< dangling lines the mesh closed over, given up
+    vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
   };
 
   /// Smallest angle (degrees) of a new triangle on the first try of a side.
@@ -66,6 +67,9 @@ public:
   /// part), both could take the same chord, and four triangles would meet
   /// on it.
   const vtkRemeshEdgeSet* TakenEdges = nullptr;
+  /// If set, a failed Execute() appends the line points and corners (global
+  /// ids) at the ends of the sides it could not close: where it got stuck.
+  std::vector<vtkIdType>* StuckLinePoints = nullptr;
 
   /// The triangles from `first` on must form a surface with the patch's
   /// boundary and topology: every edge on two triangles that run along it in
