@@ -104,15 +104,22 @@ std::vector<long> PatchEulerCharacteristics(const vtkRemeshHostSurface& host,
   return euler;
 }
 
-// The discretised boundary of a patch as directed sides, patch on the left.
-std::vector<std::array<vtkIdType, 2>> PatchFront(
-  const vtkRemeshPatches& patches, const vtkRemeshLinePoints& linePoints, vtkIdType patch)
+// The discretised boundary of a patch as directed sides, patch on the left,
+// less the lines in `leftOut` (ascending).
+std::vector<std::array<vtkIdType, 2>> PatchFront(const vtkRemeshPatches& patches,
+  const vtkRemeshLinePoints& linePoints,
+  vtkIdType patch,
+  const std::vector<vtkIdType>& leftOut = {})
 {
   std::vector<std::array<vtkIdType, 2>> front;
   for (const auto& loop : patches.Loops[patch])
   {
     for (const auto& use : loop)
     {
+      if (std::binary_search(leftOut.begin(), leftOut.end(), use.Line))
+      {
+        continue;
+      }
       const auto& ids = linePoints.Points[use.Line];
       for (std::size_t i = 0; i + 1 < ids.size(); ++i)
       {
@@ -128,6 +135,33 @@ std::vector<std::array<vtkIdType, 2>> PatchFront(
     }
   }
   return front;
+}
+
+// The inner lines of a patch: those with the patch on both sides (ridges
+// inside it, often ones that fade out), with their points.
+std::vector<std::pair<vtkIdType, std::vector<vtkIdType>>> InnerLines(
+  const vtkRemeshPatches& patches, const vtkRemeshLinePoints& linePoints, vtkIdType patch)
+{
+  std::vector<vtkIdType> used;
+  for (const auto& loop : patches.Loops[patch])
+  {
+    for (const auto& use : loop)
+    {
+      used.push_back(use.Line);
+    }
+  }
+  std::sort(used.begin(), used.end());
+  std::vector<std::pair<vtkIdType, std::vector<vtkIdType>>> inner;
+  for (std::size_t i = 0; i + 1 < used.size(); ++i)
+  {
+    if (used[i] == used[i + 1] && (inner.empty() || inner.back().first != used[i]))
+    {
+      std::vector<vtkIdType> ids = linePoints.Points[used[i]];
+      std::sort(ids.begin(), ids.end());
+      inner.emplace_back(used[i], std::move(ids));
+    }
+  }
+  return inner;
 }
 
 // Whether the patch holds a pinch corner (parts touching at a point) on none
@@ -197,12 +231,14 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     triangles.resize(3 * first);
     points.Truncate(firstPoint);
   };
-  auto advance = [&]()
+  std::vector<vtkIdType> stuck; // line points where the front got stuck
+  auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts)
   {
     const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
     vtkRemeshStatus result;
-    for (int attempt = 0; attempt < 4; ++attempt)
+    stuck.clear();
+    for (int attempt = 0; attempt < attempts; ++attempt)
     {
       if (attempt > 0)
       {
@@ -216,7 +252,8 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.Patch = patch;
       advancing.ExpectedEulerCharacteristic = euler;
       advancing.TakenEdges = &taken;
-      result = advancing.Execute(locator, attemptSize, front, points, triangles, frontCounts);
+      advancing.StuckLinePoints = &stuck;
+      result = advancing.Execute(locator, attemptSize, sides, points, triangles, frontCounts);
       if (result.Ok)
       {
         break;
@@ -243,7 +280,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       return kept;
     }
     restart();
-    const vtkRemeshStatus advanced = advance();
+    const vtkRemeshStatus advanced = advance(front, 4);
     if (advanced.Ok)
     {
       // The corners the front cannot see go into its triangles.
@@ -259,10 +296,46 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
                            "lines failed (" +
                              kept.Message + "), and so did the front: " + advanced.Message };
   }
-  const vtkRemeshStatus advanced = advance();
+  const vtkRemeshStatus advanced = advance(front, 4);
   if (advanced.Ok)
   {
     return advanced;
+  }
+  // Where the front got stuck at an inner line of the patch, that line is
+  // given up and the front runs again (a few times, each time without the
+  // inner lines it got stuck at so far), before the whole patch is meshed
+  // from its host faces: a ridge inside a patch is the feature least worth
+  // the front's quality over the whole patch.
+  const auto inner = InnerLines(patches, linePoints, patch);
+  std::vector<vtkIdType> leftOut;
+  vtkRemeshStatus without = advanced;
+  for (int round = 0; round < 3 && !without.Ok && !inner.empty(); ++round)
+  {
+    const std::size_t before = leftOut.size();
+    std::sort(stuck.begin(), stuck.end());
+    for (const auto& line : inner)
+    {
+      const bool touched = std::any_of(line.second.begin(), line.second.end(),
+        [&](vtkIdType id) { return std::binary_search(stuck.begin(), stuck.end(), id); });
+      if (touched && !std::binary_search(leftOut.begin(), leftOut.end(), line.first))
+      {
+        leftOut.insert(std::upper_bound(leftOut.begin(), leftOut.end(), line.first), line.first);
+      }
+    }
+    if (leftOut.size() == before)
+    {
+      break; // stuck elsewhere: giving up more lines would not help
+    }
+    restart();
+    without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
+  }
+  if (without.Ok)
+  {
+    frontCounts.DroppedInnerLines += static_cast<vtkIdType>(leftOut.size());
+    warning = "the advancing front could not close round " + std::to_string(leftOut.size()) +
+      " inner line(s) of the patch (" + advanced.Message +
+      "); they were given up and the front closed without them";
+    return without;
   }
   const vtkRemeshStatus kept = local();
   if (kept.Ok)
@@ -640,6 +713,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "LocalRemeshedPatches", static_cast<double>(localCounts.Patches) },
     { "PrunedDanglingLines", static_cast<double>(pruned) },
     { "DroppedDanglingLines", static_cast<double>(frontCounts.DroppedDanglingLines) },
+    { "DroppedInnerLines", static_cast<double>(frontCounts.DroppedInnerLines) },
     { "SuppressedRidgeEdges", static_cast<double>(suppressedRidges) },
     { "ImprovementSwaps", static_cast<double>(improved.Swaps) },
     { "ImprovementMoves", static_cast<double>(improved.Moves) },

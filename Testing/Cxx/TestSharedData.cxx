@@ -192,3 +192,28 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
   EXPECT_GT(adaptive.Count("SizeCurvatureSources"), 0.0);
   EXPECT_GT(adaptive.Count("MeanQuality"), 0.96);
 }
+
+TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
+{
+  // The camel head scan is one patch with noisy ridges inside it. The front
+  // gets stuck at a few of them; before, the whole scan was then meshed from
+  // its host faces (measured at d/50: mean quality 0.956, 95% of edges in
+  // the band). Now those inner lines are given up and the front closes
+  // (measured: 3 lines, mean quality 0.979, 98.7% in the band).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/camelhead_libigl.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+  EXPECT_GE(result.Count("DroppedInnerLines"), 1);
+  EXPECT_LE(result.Count("DroppedInnerLines"), 10);
+  EXPECT_NE(result.Message.find("inner line"), std::string::npos) << result.Message;
+  EXPECT_GT(result.Count("MeanQuality"), 0.97);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.97);
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
