@@ -81,6 +81,10 @@ x           intersecting triangle pairs of the output (dsr-check-intersections:
             pairs of triangles that meet other than along their shared vertex
             or edge, including touching and coplanar folds; degenerate
             triangles are left out).
+folds       edges whose two triangles turn by more than 120 degrees, farther
+            than h/2 from every edge of the prepared input as sharp: a fold
+            of the mesh where the input has none (a thin part's sharp edge
+            has one in both). Reported, not judged.
 flips       recovery rows: triangles whose normal points against the normal
             of the same triangle in the none run of the same file and R (the
             recovery moves points only, so the triangles correspond); "-"
@@ -161,6 +165,7 @@ RECOVERY_MODES = ("none", "closest-point", "quadratic", "cubic")
 SPEED_TIMINGS = ("prepare", "features", "sizing", "lines", "mesh", "improvement", "assembly")
 DEGENERATE_AREA = 1e-12  # times h^2
 FEATURE_ANGLE = 30.0  # degrees, for the sharp edges of input and output
+FOLD_ANGLE = 120.0  # degrees between two faces of an edge: a fold unless the input has it
 MAX_SAMPLES = 20000  # per distance measurement
 FIDELITY = True  # --no-fidelity turns the two-sided and feature measures off
 
@@ -541,6 +546,37 @@ def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
             "ridges_kept": float((now >= 0.5 * was).mean())}
 
 
+def folds(triangles, normals, surface, ref, h):
+    """Edges of two faces whose normals differ by more than FOLD_ANGLE degrees
+    and that lie farther than h/2 from every edge of the prepared input as
+    sharp (a thin part's sharp edge is one; a fold the input does not have is
+    a defect of the mesh). Reported, not judged."""
+    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    faces = np.tile(np.arange(len(triangles)), 3)
+    keys = np.sort(edges, axis=1)
+    order = np.lexsort((keys[:, 1], keys[:, 0]))
+    keys, faces = keys[order], faces[order]
+    same = np.concatenate([[False], (keys[1:] == keys[:-1]).all(axis=1), [False]])
+    first = np.nonzero(same[1:-1] & ~same[:-2] & ~same[2:])[0]
+    a, b = faces[first], faces[first + 1]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = normals / np.linalg.norm(normals, axis=1)[:, None]
+        cosine = np.einsum("ij,ij->i", unit[a], unit[b])
+    sharp = np.nan_to_num(cosine, nan=1.0) < np.cos(np.radians(FOLD_ANGLE))
+    if not sharp.any():
+        return 0
+    xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
+    middles = 0.5 * (xyz[keys[first[sharp], 0]] + xyz[keys[first[sharp], 1]])
+    if ref is None or not h:
+        return int(sharp.sum())
+    if not hasattr(ref, "fold_locator"):
+        lines = sharp_edges(ref.surface, FOLD_ANGLE)
+        ref.fold_locator = locator_of(lines) if lines.GetNumberOfCells() else None
+    if ref.fold_locator is None:
+        return int(sharp.sum())
+    return int((distances_to(ref.fold_locator, middles) > 0.5 * h).sum())
+
+
 def validate(output_path, ref, h, checker=None, baseline=None):
     """Check the output against the reference; return a dict of results.
 
@@ -592,6 +628,7 @@ def validate(output_path, ref, h, checker=None, baseline=None):
             checks["intersect"] = pairs == 0
     result["normals"] = triangle_normals(surface, triangles)
     result["triangle_ids"] = triangles
+    result["folds"] = folds(triangles, result["normals"], surface, ref, h)
     if baseline is not None and np.array_equal(baseline[0], triangles):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
         result["flips"] = int((dots <= 0.0).sum())
@@ -651,6 +688,7 @@ COLUMNS = [  # header, width, row -> text
     ("prec+s", 6, lambda r: fmt(r.get("feature_precision_chord"), "%.3f")),
     ("x", 6, lambda r: fmt(r.get("intersecting_pairs"), "%d")),
     ("x_in", 6, lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
+    ("folds", 5, lambda r: fmt(r.get("folds"), "%d")),
     ("rec", 13, lambda r: r.get("recovery", "none")),
     ("flips", 5, lambda r: fmt(r.get("flips"), "%d")),
     ("ridge s/k", 11, lambda r: "%s/%s" % (fmt(r.get("ridges_sharp"), "%.3f"), fmt(r.get("ridges_kept"), "%.3f"))),
@@ -923,6 +961,9 @@ def main(argv=None):
                              ("feature_precision", min, "feature precision")):
         print("%s (valid runs): median %s, worst %s" % (label, fmt(median_of(key), "%.4g"),
                                                         fmt(worst_of(key, pick), "%.4g")))
+    with_folds = [r for r in valid if r.get("folds")]
+    print("folds (valid runs): %d in %d run(s)%s" % (sum(r["folds"] for r in with_folds), len(with_folds),
+          "".join(" %s@%g:%d" % (r["file"], r["relative"], r["folds"]) for r in with_folds)))
     print("failing files (%d): %s" % (len(failing), ", ".join(failing) if failing else "none"))
     for r in rows:
         if r["status"] != "ok":
