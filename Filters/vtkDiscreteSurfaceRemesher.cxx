@@ -232,7 +232,8 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     points.Truncate(firstPoint);
   };
   std::vector<vtkIdType> stuck; // line points where the front got stuck
-  auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts)
+  auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts,
+                   bool rejectTurned = true)
   {
     const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
@@ -253,6 +254,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.ExpectedEulerCharacteristic = euler;
       advancing.TakenEdges = &taken;
       advancing.StuckLinePoints = &stuck;
+      advancing.RejectTurnedTriangles = rejectTurned;
       result = advancing.Execute(locator, attemptSize, sides, points, triangles, frontCounts);
       if (result.Ok)
       {
@@ -343,6 +345,16 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     warning = "the advancing front could not close (" + advanced.Message +
       "); it was meshed from its host faces instead";
     return kept;
+  }
+  // Last: a closed front with triangles turned over is better than none.
+  restart();
+  const vtkRemeshStatus turned = advance(front, 4, false);
+  if (turned.Ok)
+  {
+    warning = "the advancing front could not close (" + advanced.Message +
+      ") and meshing it from its host faces failed (" + kept.Message +
+      "); the front's mesh with triangles turned over is kept";
+    return turned;
   }
   return { false,
     advanced.Message + "; meshing it from its host faces failed too: " + kept.Message };

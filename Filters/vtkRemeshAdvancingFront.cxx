@@ -175,6 +175,45 @@ public:
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
   std::size_t LiveSides() const { return this->LiveCount; }
+  /// Triangles of this patch turned over: facing against the host under
+  /// their centroid and against the smooth normal at each of their points
+  /// that is not on a line (a line point's normal may be the other side's).
+  /// The front checks every triangle it makes; a hole closed round a fold of
+  /// the front gives ears turned over. (The centroid alone is not enough:
+  /// near a thin part's sharp edge it may project onto the other side.)
+  vtkIdType CountTurnedTriangles()
+  {
+    vtkIdType turned = 0;
+    for (std::size_t t = this->FirstTriangle; t < this->Triangles.size() / 3; ++t)
+    {
+      const vtkIdType* ids = this->Triangles.data() + 3 * t;
+      const Vec x0(this->Points.GetPoint(ids[0])), x1(this->Points.GetPoint(ids[1])),
+        x2(this->Points.GetPoint(ids[2]));
+      const Vec normal = (x1 - x0).Cross(x2 - x0).Unit();
+      bool against = true;
+      int hint = -1;
+      for (int k = 0; k < 3 && against; ++k)
+      {
+        const int local = this->FindLocal(ids[k]);
+        if (local >= 0 && !this->Locals[local].OnLine)
+        {
+          against = this->Locals[local].Normal.Dot(normal) < -0.5;
+          hint = local;
+        }
+        hint = hint < 0 ? local : hint;
+      }
+      if (!against || hint < 0)
+      {
+        continue;
+      }
+      const Vec centroid = (x0 + x1 + x2) * (1.0 / 3.0);
+      const vtkRemeshHostPoint under = this->Locator.Project(&centroid.x, this->Locals[hint].Face);
+      Vec hostNormal;
+      this->Locator.Normal(under.Face, under.Bary, &hostNormal.x);
+      turned += normal.Dot(hostNormal) < -0.5 ? 1 : 0;
+    }
+    return turned;
+  }
   /// Appends the points of the live sides that are not interior points.
   void AppendStuckLinePoints(std::vector<vtkIdType>& out) const
   {
@@ -2111,6 +2150,15 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   }
   vtkRemeshStatus checked =
     CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
+  if (checked.Ok && this->RejectTurnedTriangles)
+  {
+    const vtkIdType turned = state.CountTurnedTriangles();
+    if (turned > 0)
+    {
+      checked = { false,
+        "its mesh has " + std::to_string(turned) + " triangle(s) turned against the surface" };
+    }
+  }
   if (!checked.Ok && dumpPrefix)
   {
     state.Dump(std::string(dumpPrefix) + std::to_string(this->Patch) + "_rejected.vtk");

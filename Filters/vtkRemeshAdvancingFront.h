@@ -70,6 +70,9 @@ public:
   /// If set, a failed Execute() appends the line points and corners (global
   /// ids) at the ends of the sides it could not close: where it got stuck.
   std::vector<vtkIdType>* StuckLinePoints = nullptr;
+  /// A closed front with a triangle turned over (facing against the host
+  /// and its points' normals) does not count as meshed.
+  bool RejectTurnedTriangles = true;
 
   /// The triangles from `first` on must form a surface with the patch's
   /// boundary and topology: every edge on two triangles that run along it in
