@@ -81,10 +81,10 @@ x           intersecting triangle pairs of the output (dsr-check-intersections:
             pairs of triangles that meet other than along their shared vertex
             or edge, including touching and coplanar folds; degenerate
             triangles are left out).
-folds       edges whose two triangles turn by more than 120 degrees, farther
-            than h/2 from every edge of the prepared input as sharp: a fold
-            of the mesh where the input has none (a thin part's sharp edge
-            has one in both). Reported, not judged.
+folds       edges whose two triangles turn by more than 120 degrees and one
+            of them points against the prepared input under its centroid:
+            the mesh turned over there (a tight bend that the mesh follows
+            has both along the input). Reported, not judged.
 flips       recovery rows: triangles whose normal points against the normal
             of the same triangle in the none run of the same file and R (the
             recovery moves points only, so the triangles correspond); "-"
@@ -546,11 +546,12 @@ def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
             "ridges_kept": float((now >= 0.5 * was).mean())}
 
 
-def folds(triangles, normals, surface, ref, h):
+def folds(triangles, normals, surface, ref):
     """Edges of two faces whose normals differ by more than FOLD_ANGLE degrees
-    and that lie farther than h/2 from every edge of the prepared input as
-    sharp (a thin part's sharp edge is one; a fold the input does not have is
-    a defect of the mesh). Reported, not judged."""
+    where one of the two faces points against the prepared input under its
+    centroid (cosine below -0.5): the mesh turned over there. A tight bend
+    that the mesh follows (a lip, a thin part's rounded edge) has both faces
+    along the input and is not counted. Reported, not judged."""
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     faces = np.tile(np.arange(len(triangles)), 3)
     keys = np.sort(edges, axis=1)
@@ -563,18 +564,19 @@ def folds(triangles, normals, surface, ref, h):
         unit = normals / np.linalg.norm(normals, axis=1)[:, None]
         cosine = np.einsum("ij,ij->i", unit[a], unit[b])
     sharp = np.nan_to_num(cosine, nan=1.0) < np.cos(np.radians(FOLD_ANGLE))
-    if not sharp.any():
-        return 0
+    if not sharp.any() or ref is None:
+        return int(sharp.sum()) if ref is None else 0
+    if not hasattr(ref, "face_normals"):
+        ref_normals = triangle_normals(ref.surface, ref.info["triangles"])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ref.face_normals = np.nan_to_num(ref_normals / np.linalg.norm(ref_normals, axis=1)[:, None])
     xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
-    middles = 0.5 * (xyz[keys[first[sharp], 0]] + xyz[keys[first[sharp], 1]])
-    if ref is None or not h:
-        return int(sharp.sum())
-    if not hasattr(ref, "fold_locator"):
-        lines = sharp_edges(ref.surface, FOLD_ANGLE)
-        ref.fold_locator = locator_of(lines) if lines.GetNumberOfCells() else None
-    if ref.fold_locator is None:
-        return int(sharp.sum())
-    return int((distances_to(ref.fold_locator, middles) > 0.5 * h).sum())
+    involved = np.unique(np.concatenate([a[sharp], b[sharp]]))
+    _, closest = distances_to(ref.locator, xyz[triangles[involved]].mean(axis=1), cells=True)
+    facing = dict(zip(involved.tolist(),
+                      np.einsum("ij,ij->i", np.nan_to_num(unit[involved]), ref.face_normals[closest]).tolist()))
+    return int(sum(1 for i, j in zip(a[sharp].tolist(), b[sharp].tolist())
+                   if min(facing[i], facing[j]) < -0.5))
 
 
 def validate(output_path, ref, h, checker=None, baseline=None):
@@ -628,7 +630,7 @@ def validate(output_path, ref, h, checker=None, baseline=None):
             checks["intersect"] = pairs == 0
     result["normals"] = triangle_normals(surface, triangles)
     result["triangle_ids"] = triangles
-    result["folds"] = folds(triangles, result["normals"], surface, ref, h)
+    result["folds"] = folds(triangles, result["normals"], surface, ref)
     if baseline is not None and np.array_equal(baseline[0], triangles):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
         result["flips"] = int((dots <= 0.0).sum())
