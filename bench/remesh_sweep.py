@@ -517,10 +517,8 @@ def triangle_normals(surface, triangles):
     return np.cross(q - p, r - p)
 
 
-def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
-    """Of the edges that are ridges before (faces meet at more than `angle`
-    degrees, edges of exactly two faces), the fraction still ridges after
-    and the fraction whose angle kept at least half its size; and their count."""
+def edge_face_pairs(triangles):
+    """The two faces (a, b) of every edge with exactly two faces."""
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
     faces = np.tile(np.arange(len(triangles)), 3)
     keys = np.sort(edges, axis=1)
@@ -529,11 +527,24 @@ def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
     same = np.concatenate([[False], (keys[1:] == keys[:-1]).all(axis=1), [False]])
     # a pair i, i+1 of one edge, and no third face on it
     first = np.nonzero(same[1:-1] & ~same[:-2] & ~same[2:])[0]
-    a, b = faces[first], faces[first + 1]
+    return faces[first], faces[first + 1]
+
+
+def unit_rows(vectors):
+    """Each row over its length (nan for a zero row)."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return vectors / np.linalg.norm(vectors, axis=1)[:, None]
+
+
+def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
+    """Of the edges that are ridges before (faces meet at more than `angle`
+    degrees, edges of exactly two faces), the fraction still ridges after
+    and the fraction whose angle kept at least half its size; and their count."""
+    a, b = edge_face_pairs(triangles)
 
     def angles(normals):
-        with np.errstate(invalid="ignore", divide="ignore"):
-            unit = normals / np.linalg.norm(normals, axis=1)[:, None]
+        unit = unit_rows(normals)
+        with np.errstate(invalid="ignore"):
             return np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", unit[a], unit[b]), -1.0, 1.0)))
 
     was, now = angles(before), angles(after)
@@ -551,25 +562,18 @@ def folds(triangles, normals, surface, ref):
     where one of the two faces points against the prepared input under its
     centroid (cosine below -0.5): the mesh turned over there. A tight bend
     that the mesh follows (a lip, a thin part's rounded edge) has both faces
-    along the input and is not counted. Reported, not judged."""
-    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
-    faces = np.tile(np.arange(len(triangles)), 3)
-    keys = np.sort(edges, axis=1)
-    order = np.lexsort((keys[:, 1], keys[:, 0]))
-    keys, faces = keys[order], faces[order]
-    same = np.concatenate([[False], (keys[1:] == keys[:-1]).all(axis=1), [False]])
-    first = np.nonzero(same[1:-1] & ~same[:-2] & ~same[2:])[0]
-    a, b = faces[first], faces[first + 1]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        unit = normals / np.linalg.norm(normals, axis=1)[:, None]
-        cosine = np.einsum("ij,ij->i", unit[a], unit[b])
+    along the input and is not counted (without a reference every edge
+    turning that much counts). Reported, not judged."""
+    a, b = edge_face_pairs(triangles)
+    unit = unit_rows(normals)
+    cosine = np.einsum("ij,ij->i", unit[a], unit[b])
     sharp = np.nan_to_num(cosine, nan=1.0) < np.cos(np.radians(FOLD_ANGLE))
-    if not sharp.any() or ref is None:
-        return int(sharp.sum()) if ref is None else 0
+    if ref is None:
+        return int(sharp.sum())
+    if not sharp.any():
+        return 0
     if not hasattr(ref, "face_normals"):
-        ref_normals = triangle_normals(ref.surface, ref.info["triangles"])
-        with np.errstate(invalid="ignore", divide="ignore"):
-            ref.face_normals = np.nan_to_num(ref_normals / np.linalg.norm(ref_normals, axis=1)[:, None])
+        ref.face_normals = np.nan_to_num(unit_rows(triangle_normals(ref.surface, ref.info["triangles"])))
     xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
     involved = np.unique(np.concatenate([a[sharp], b[sharp]]))
     _, closest = distances_to(ref.locator, xyz[triangles[involved]].mean(axis=1), cells=True)
