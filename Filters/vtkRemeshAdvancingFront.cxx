@@ -190,17 +190,25 @@ public:
       const Vec x0(this->Points.GetPoint(ids[0])), x1(this->Points.GetPoint(ids[1])),
         x2(this->Points.GetPoint(ids[2]));
       const Vec normal = (x1 - x0).Cross(x2 - x0).Unit();
+      // Where to start the walk: an off-line point's face if there is one.
       bool against = true;
       int hint = -1;
       for (int k = 0; k < 3 && against; ++k)
       {
         const int local = this->FindLocal(ids[k]);
-        if (local >= 0 && !this->Locals[local].OnLine)
+        if (local < 0)
+        {
+          continue;
+        }
+        if (!this->Locals[local].OnLine)
         {
           against = this->Locals[local].Normal.Dot(normal) < -0.5;
           hint = local;
         }
-        hint = hint < 0 ? local : hint;
+        else if (hint < 0)
+        {
+          hint = local;
+        }
       }
       if (!against || hint < 0)
       {
@@ -571,6 +579,10 @@ private:
   vtkRemeshEdgeSet UsedEdges;
   /// Undirected edges of the patch's lines (its initial sides).
   vtkRemeshEdgeSet LineEdges;
+  bool IsLineEdge(vtkIdType p, vtkIdType q) const
+  {
+    return this->LineEdges.Contains(vtkRemeshEdgeSet::UndirectedKey(p, q));
+  }
 
 public:
   static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
@@ -876,7 +888,7 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
   }
   if (initial)
   {
-    this->LineEdges.Insert(EdgeKey(std::min(ga, gb), std::max(ga, gb)));
+    this->LineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(ga, gb));
   }
   if (this->FindSide(a, b) >= 0)
   {
@@ -918,7 +930,7 @@ void Front::UnmeshEdge(vtkIdType p, vtkIdType q)
   // merges with an unmeshed region across the edge (a live side (q, p)),
   // except across a line, which always separates.
   const int across = this->FindSide(this->LocalOf(q), this->LocalOf(p));
-  if (across >= 0 && !this->LineEdges.Contains(EdgeKey(std::min(p, q), std::max(p, q))))
+  if (across >= 0 && !this->IsLineEdge(p, q))
   {
     this->KillSide(across);
   }
@@ -1727,9 +1739,7 @@ std::string Front::CloseHoles(std::size_t largest)
       side = chosen;
     }
     if (closed && loop.size() == 2 &&
-        !this->LineEdges.Contains(
-          EdgeKey(std::min(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global),
-            std::max(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global))))
+        !this->IsLineEdge(this->Locals[loop[0]].Global, this->Locals[loop[1]].Global))
     {
       // Two sides along one edge, facing each other: nothing between them.
       this->KillSide(loopSides[0]);
@@ -1927,7 +1937,7 @@ std::string Front::CloseHoles(std::size_t largest)
       {
         const vtkIdType a = this->Locals[this->Sides[spike].A].Global;
         const vtkIdType b = this->Locals[this->Sides[spike].B].Global;
-        if (this->LineEdges.Contains(EdgeKey(std::min(a, b), std::max(a, b))))
+        if (this->IsLineEdge(a, b))
         {
           this->Dropped.push_back({ { a, b } });
         }
