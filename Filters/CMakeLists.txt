@@ -22,7 +22,8 @@ set(private_classes
   vtkRemeshSizeFromGeometry
   vtkRemeshSizingField
   vtkRemeshSurfaceOutput
-  vtkRemeshSurfaceRecovery)
+  vtkRemeshSurfaceRecovery
+  vtkRemeshTriangleGrid)
 
 set(private_headers
   vtkRemeshEdgeSet.h

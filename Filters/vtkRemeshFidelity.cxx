@@ -3,27 +3,18 @@
 /*
  * Fidelity of the new mesh to the host (measurement, not a stage).
  *
- * Each side is turned into a vtkPolyData of triangles with a
- * vtkStaticCellLocator; the samples of one side (used vertices once, then per
- * triangle the centroid and three inner points) are queried against the
- * locator of the other. Two sides because one is not enough: a new mesh
- * that covers only part of the host is close to it "out to in" but far "in
- * to out".
+ * Each side gets a vtkRemeshTriangleGrid; the samples of one side (used
+ * vertices once, then per triangle the centroid and three inner points) are
+ * queried against the grid of the other, exactly (no search radius). Two
+ * sides because one is not enough: a new mesh that covers only part of the
+ * host is close to it "out to in" but far "in to out".
  */
 #include "vtkRemeshFidelity.h"
 
-#include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
-#include "vtkNew.h"
-#include "vtkPoints.h"
-#include "vtkPolyData.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshTriangleGrid.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
-#include "vtkStaticCellLocator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,30 +22,6 @@
 
 namespace
 {
-//------------------------------------------------------------------------------
-// A triangulation as a vtkPolyData (points copied into doubles).
-vtkSmartPointer<vtkPolyData> MakePolyData(const std::vector<double>& xyz,
-  const std::vector<vtkIdType>& triangles)
-{
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(xyz.size() / 3));
-  std::copy(xyz.begin(), xyz.end(), coordinates->GetPointer(0));
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  vtkNew<vtkCellArray> polys;
-  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
-  polys->AllocateExact(n, 3 * n);
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    polys->InsertNextCell(3, triangles.data() + 3 * t);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  return data;
-}
-
 //------------------------------------------------------------------------------
 // The samples of a triangulation: its used vertices once, then per triangle
 // the centroid and the points at (2/3, 1/6, 1/6) and permutations.
@@ -94,85 +61,36 @@ std::vector<double> Samples(const std::vector<double>& xyz, const std::vector<vt
 }
 
 //------------------------------------------------------------------------------
-// Distance of each sample to `target`. Each thread builds its own locator
-// (a VTK 9.1 locator is not documented as safe for concurrent queries); a
-// search first looks within `radius`, much faster than an unbounded one, and
-// searches everywhere only where that finds nothing.
-struct DistanceWorker
-{
-  vtkPolyData* Target;
-  double Radius;
-  const std::vector<double>& Samples;
-  std::vector<double>& Distances;
-  vtkSMPThreadLocal<vtkSmartPointer<vtkStaticCellLocator>> Locators;
-  vtkSMPThreadLocalObject<vtkGenericCell> Cells;
-
-  DistanceWorker(vtkPolyData* target,
-    double radius,
-    const std::vector<double>& samples,
-    std::vector<double>& distances)
-    : Target(target)
-    , Radius(radius)
-    , Samples(samples)
-    , Distances(distances)
-  {
-  }
-
-  void Initialize() {}
-
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    vtkSmartPointer<vtkStaticCellLocator>& locator = this->Locators.Local();
-    if (!locator)
-    {
-      locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-      locator->SetDataSet(this->Target);
-      locator->BuildLocator();
-    }
-    vtkGenericCell* cell = this->Cells.Local();
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      double x[3] = { this->Samples[3 * i], this->Samples[3 * i + 1], this->Samples[3 * i + 2] };
-      double closest[3], distance2;
-      vtkIdType cellId;
-      int subId, inside;
-      if (!locator->FindClosestPointWithinRadius(
-            x, this->Radius, closest, cell, cellId, subId, distance2, inside))
-      {
-        locator->FindClosestPoint(x, closest, cell, cellId, subId, distance2);
-      }
-      this->Distances[i] = std::sqrt(std::max(0.0, distance2));
-    }
-  }
-
-  void Reduce() {}
-};
-
-//------------------------------------------------------------------------------
 // Largest and mean distance of the samples of (xyz, triangles) to `target`;
 // summed in sample order, so the same for any thread count.
 void Measure(const std::vector<double>& xyz,
   const std::vector<vtkIdType>& triangles,
-  vtkPolyData* target,
-  double radius,
+  const vtkRemeshTriangleGrid& target,
   double& largest,
   double& mean,
   vtkIdType& count)
 {
   largest = mean = 0.0;
   count = 0;
-  if (triangles.empty() || target->GetNumberOfCells() == 0)
+  if (triangles.empty() || target.CellTriangles.empty())
   {
     return;
   }
-  // Cells and bounds built once here: the threads only read the target.
-  target->BuildCells();
-  target->ComputeBounds();
   const std::vector<double> samples = Samples(xyz, triangles);
   count = static_cast<vtkIdType>(samples.size() / 3);
   std::vector<double> distances(count, 0.0);
-  DistanceWorker worker(target, radius, samples, distances);
-  vtkSMPTools::For(0, count, 1024, worker);
+  vtkSMPThreadLocal<vtkRemeshTriangleGrid::Scratch> scratch;
+  vtkSMPTools::For(0,
+    count,
+    1024,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkRemeshTriangleGrid::Scratch& local = scratch.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        distances[i] = target.FindClosest(samples.data() + 3 * i, local).Distance;
+      }
+    });
   double sum = 0.0;
   for (double distance : distances)
   {
@@ -195,24 +113,22 @@ vtkRemeshFidelity::Distances vtkRemeshFidelity::Execute(const vtkRemeshHostSurfa
   {
     return result;
   }
-  // Search radius: h, or a hundredth of the host's diagonal without h.
-  const auto& b = host.Bounds;
-  const double diagonal = std::sqrt(
-    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-  const double radius = h > 0.0 ? h : 0.01 * diagonal;
-  const auto hostData = MakePolyData(host.Points, host.Triangles);
-  const auto meshData = MakePolyData(points.X, triangles);
+  // Each grid as fine as the other side's triangle count asks: a coarse
+  // host queried by a fine mesh gets cells smaller than its faces.
+  vtkRemeshTriangleGrid hostGrid, meshGrid;
+  hostGrid.MinimumCells = static_cast<vtkIdType>(triangles.size() / 3);
+  meshGrid.MinimumCells = static_cast<vtkIdType>(host.Triangles.size() / 3);
+  hostGrid.Build(host.Points, host.Triangles, {}, 0.0);
+  meshGrid.Build(points.X, triangles, {}, 0.0);
   Measure(points.X,
     triangles,
-    hostData,
-    radius,
+    hostGrid,
     result.MaxOutToIn,
     result.MeanOutToIn,
     result.SamplesOutToIn);
   Measure(host.Points,
     host.Triangles,
-    meshData,
-    radius,
+    meshGrid,
     result.MaxInToOut,
     result.MeanInToOut,
     result.SamplesInToOut);

@@ -6,8 +6,8 @@
  *
  * Samples both triangulations — every used vertex once, and per triangle its
  * centroid and the three points at barycentric coordinates (2/3, 1/6, 1/6)
- * and permutations — and measures each sample's distance to the other
- * triangulation with a vtkStaticCellLocator (FindClosestPoint). Reports the
+ * and permutations — and measures each sample's exact distance to the other
+ * triangulation (vtkRemeshTriangleGrid::FindClosest). Reports the
  * largest and mean distance new mesh → host ("out to in") and host → new mesh
  * ("in to out"), the number of samples of each side, and the same distances
  * divided by the target edge length h.
@@ -16,9 +16,10 @@
  * samples per triangle it is close for meshes whose triangles are small
  * compared with the curvature radius.
  *
- * Cost: one locator build per side and thread, O(n log n), and one
- * closest-point query per sample (about 5 per triangle of each side), in
- * parallel (vtkSMPTools); the figures are the same for any thread count.
+ * Cost: one grid per side, linear, and one closest-point query per sample
+ * (about 5 per triangle of each side, a few triangles tested each), in
+ * parallel (vtkSMPTools) on the shared grids; the figures are the same for
+ * any thread count.
  */
 #ifndef vtkRemeshFidelity_h
 #define vtkRemeshFidelity_h

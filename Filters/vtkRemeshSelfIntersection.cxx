@@ -46,6 +46,8 @@
 // but then misses folds that rounding has lifted off the plane).
 #include "vtkRemeshSelfIntersection.h"
 
+#include "vtkRemeshTriangleGrid.h"
+
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -53,7 +55,6 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -231,196 +232,12 @@ bool IsDegenerate(const Surface& surface, const Triangle& t)
   return Length(Cross(ab, Subtract(c, a))) <= Tolerance * longest2;
 }
 
-/// Uniform grid: for every triangle the cells it may touch, for every cell its triangles.
-struct Grid
-{
-  double Origin[3];
-  double CellSize;
-  vtkIdType Dimensions[3];
-  std::vector<vtkIdType> TriangleCellOffsets, TriangleCells; // triangle -> cells
-  std::vector<vtkIdType> CellOffsets, CellTriangles;         // cell -> triangles, ascending
-};
-
-using Box = std::array<double, 6>;
-
-Box BoxOf(const Surface& surface, const Triangle& t, double slack)
-{
-  Box box{};
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double x0 = surface.Points[t[0]][axis], x1 = surface.Points[t[1]][axis],
-                 x2 = surface.Points[t[2]][axis];
-    box[2 * axis] = std::min({ x0, x1, x2 }) - slack;
-    box[2 * axis + 1] = std::max({ x0, x1, x2 }) + slack;
-  }
-  return box;
-}
+using Box = vtkRemeshTriangleGrid::Box;
 
 bool BoxesOverlap(const Box& a, const Box& b)
 {
   return a[0] <= b[1] && b[0] <= a[1] && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] &&
          b[4] <= a[5];
-}
-
-/// Visits the cells of the grid that a triangle's box overlaps and its plane crosses.
-template<typename Visit>
-void ForCellsOf(const Grid& grid,
-  const Surface& surface,
-  const Triangle& t,
-  const Box& box,
-  double slack,
-  Visit&& visit)
-{
-  vtkIdType low[3], high[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const auto index = [&](double x)
-    {
-      const auto i = static_cast<vtkIdType>(std::floor((x - grid.Origin[axis]) / grid.CellSize));
-      return std::max<vtkIdType>(0, std::min(grid.Dimensions[axis] - 1, i));
-    };
-    low[axis] = index(box[2 * axis]);
-    high[axis] = index(box[2 * axis + 1]);
-  }
-  const Point& a = surface.Points[t[0]];
-  const Point normal = Cross(Subtract(surface.Points[t[1]], a), Subtract(surface.Points[t[2]], a));
-  const double half = 0.5 * grid.CellSize + slack;
-  const double reach = half * (std::abs(normal[0]) + std::abs(normal[1]) + std::abs(normal[2]));
-  for (vtkIdType k = low[2]; k <= high[2]; ++k)
-  {
-    for (vtkIdType j = low[1]; j <= high[1]; ++j)
-    {
-      for (vtkIdType i = low[0]; i <= high[0]; ++i)
-      {
-        const Point center = { grid.Origin[0] + (i + 0.5) * grid.CellSize,
-          grid.Origin[1] + (j + 0.5) * grid.CellSize,
-          grid.Origin[2] + (k + 0.5) * grid.CellSize };
-        if (std::abs(Dot(normal, Subtract(center, a))) <= reach)
-        {
-          visit(i + grid.Dimensions[0] * (j + grid.Dimensions[1] * k));
-        }
-      }
-    }
-  }
-}
-
-Grid BuildGrid(const Surface& surface,
-  const std::vector<Box>& boxes,
-  const std::vector<char>& degenerate,
-  double slack)
-{
-  Grid grid;
-  double bounds[6] = { VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX };
-  double extentSum = 0;
-  vtkIdType used = 0;
-  const vtkIdType numberOfTriangles = static_cast<vtkIdType>(boxes.size());
-  for (vtkIdType t = 0; t < numberOfTriangles; ++t)
-  {
-    if (degenerate[t])
-    {
-      continue;
-    }
-    const Box& box = boxes[t];
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
-      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
-    }
-    extentSum += std::max({ box[1] - box[0], box[3] - box[2], box[5] - box[4] });
-    ++used;
-  }
-  if (used == 0)
-  {
-    std::fill(std::begin(bounds), std::end(bounds), 0.0);
-  }
-  const double diagonal = std::max(1e-300,
-    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-              (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-              (bounds[5] - bounds[4]) * (bounds[5] - bounds[4])));
-  // About the mean triangle extent, grown until the grid has at most 4 cells per triangle.
-  grid.CellSize = std::max(used ? extentSum / used : diagonal, 1e-9 * diagonal);
-  const double maximumCells = 4.0 * std::max<vtkIdType>(used, 1);
-  for (;;)
-  {
-    double cells = 1;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      grid.Origin[axis] = bounds[2 * axis];
-      grid.Dimensions[axis] = std::max<vtkIdType>(1,
-        static_cast<vtkIdType>(
-          std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / grid.CellSize)));
-      cells *= static_cast<double>(grid.Dimensions[axis]);
-    }
-    if (cells <= maximumCells)
-    {
-      break;
-    }
-    grid.CellSize *= 1.25;
-  }
-
-  // Triangle -> cells in three passes: count, offsets, fill.
-  grid.TriangleCellOffsets.assign(numberOfTriangles + 1, 0);
-  vtkSMPTools::For(0,
-    numberOfTriangles,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        vtkIdType count = 0;
-        if (!degenerate[t])
-        {
-          ForCellsOf(
-            grid, surface, surface.Triangles[t], boxes[t], slack, [&](vtkIdType) { ++count; });
-        }
-        grid.TriangleCellOffsets[t + 1] = count;
-      }
-    });
-  std::partial_sum(grid.TriangleCellOffsets.begin(),
-    grid.TriangleCellOffsets.end(),
-    grid.TriangleCellOffsets.begin());
-  grid.TriangleCells.resize(grid.TriangleCellOffsets.back());
-  vtkSMPTools::For(0,
-    numberOfTriangles,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType t = begin; t < end; ++t)
-      {
-        if (!degenerate[t])
-        {
-          vtkIdType next = grid.TriangleCellOffsets[t];
-          ForCellsOf(grid,
-            surface,
-            surface.Triangles[t],
-            boxes[t],
-            slack,
-            [&](vtkIdType cell) { grid.TriangleCells[next++] = cell; });
-        }
-      }
-    });
-
-  // Cell -> triangles by a counting sort, so each cell lists its triangles in ascending order.
-  const vtkIdType numberOfCells = grid.Dimensions[0] * grid.Dimensions[1] * grid.Dimensions[2];
-  grid.CellOffsets.assign(numberOfCells + 1, 0);
-  for (vtkIdType cell : grid.TriangleCells)
-  {
-    ++grid.CellOffsets[cell + 1];
-  }
-  std::partial_sum(grid.CellOffsets.begin(), grid.CellOffsets.end(), grid.CellOffsets.begin());
-  grid.CellTriangles.resize(grid.TriangleCells.size());
-  std::vector<vtkIdType> next(grid.CellOffsets.begin(), grid.CellOffsets.end() - 1);
-  for (vtkIdType t = 0; t < numberOfTriangles; ++t)
-  {
-    for (vtkIdType k = grid.TriangleCellOffsets[t]; k < grid.TriangleCellOffsets[t + 1]; ++k)
-    {
-      grid.CellTriangles[next[grid.TriangleCells[k]]++] = t;
-    }
-  }
-  return grid;
 }
 
 Face FaceOf(const Surface& surface, const Triangle& t)
@@ -586,12 +403,9 @@ vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
     size = Length(Subtract(high, low));
   }
   const double slack = 1e-9 * size;
-  std::vector<Box> boxes(numberOfTriangles);
-  for (vtkIdType t = 0; t < numberOfTriangles; ++t)
-  {
-    boxes[t] = BoxOf(surface, surface.Triangles[t], slack);
-  }
-  const Grid grid = BuildGrid(surface, boxes, degenerate, slack);
+  vtkRemeshTriangleGrid grid;
+  grid.Build(points, triangles, degenerate, slack);
+  const std::vector<Box>& boxes = grid.Boxes;
   result.GridCells = static_cast<vtkIdType>(grid.CellOffsets.size()) - 1;
   result.CellEntries = static_cast<vtkIdType>(grid.CellTriangles.size());
 

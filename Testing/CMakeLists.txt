@@ -29,6 +29,7 @@ set(test_sources
   Cxx/TestRemeshSelfIntersection.cxx
   Cxx/TestRemeshSizeFromGeometry.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx
+  Cxx/TestRemeshTriangleGrid.cxx
   Cxx/TestSharedData.cxx
   Cxx/TestSurfaceFeatureRecovery.cxx)
 
