@@ -170,6 +170,13 @@ MAX_SAMPLES = 20000  # per distance measurement
 FIDELITY = True  # --no-fidelity turns the two-sided and feature measures off
 
 
+def stage_seconds(rows):
+    """Sums over the runs' reports: the meshing stages (SPEED_TIMINGS) and the fidelity measurement."""
+    timings = [(r.get("report") or {}).get("timings_s", {}) for r in rows]
+    return {"meshing": sum(sum(t.get(key, 0.0) for key in SPEED_TIMINGS) for t in timings),
+            "fidelity": sum(t.get("fidelity", 0.0) for t in timings)}
+
+
 # --------------------------------------------------------------------------
 # Files and runs
 
@@ -923,6 +930,7 @@ def main(argv=None):
         "runs": len(rows), "ok": len(ok), "valid": len(valid), "recovery": args.recovery,
         "median_mean_quality_valid": statistics.median(qualities) if qualities else None,
         "median_triangles_per_s": statistics.median(speeds) if speeds else None,
+        "seconds": stage_seconds(ok),
         "failing_files": failing,
         "exit0_invalid": ["%s @ %g (%s): %s" % (r["file"], r["relative"], r["recovery"], r["valid"])
                           for r in invalid_ok],
@@ -948,6 +956,8 @@ def main(argv=None):
                       min(r["ridges_sharp"] for r in with_ridges), min(r["ridges_kept"] for r in with_ridges)))
     print("median mean quality (valid runs): %s" % fmt(summary["median_mean_quality_valid"], "%.4f"))
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
+    print("seconds over the ok runs: meshing (%s) %.2f, fidelity measurement %.2f"
+          % (" + ".join(SPEED_TIMINGS), summary["seconds"]["meshing"], summary["seconds"]["fidelity"]))
 
     def median_of(key):
         values = [r[key] for r in valid if r.get(key) is not None]
