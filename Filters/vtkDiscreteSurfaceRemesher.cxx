@@ -28,12 +28,17 @@
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkRemeshSurfaceRecovery.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 
 vtkStandardNewMacro(vtkDiscreteSurfaceRemesher);
 
@@ -387,6 +392,260 @@ void TakeInnerEdges(const vtkRemeshMeshPoints& points,
   }
 }
 
+// Step 3 for every patch. Patches are meshed side by side (vtkSMPTools), a
+// few per thread at a time, each into its own copy of the line points and
+// seeing no other patch, then merged in patch order. A patch that took a
+// chord between line points that a patch merged before it took too (two
+// patches that share all of a small boundary; vtkRemeshAdvancingFront::
+// TakenEdges), or that failed on its own, is meshed again at its turn to
+// merge, seeing all the patches before it: what meshing them one after
+// another gives, and the same mesh for any number of threads.
+struct PatchMeshing
+{
+  const vtkRemeshHostSurface& Host;
+  const vtkRemeshFeatures& Features;
+  const vtkRemeshPatches& Patches;
+  const vtkRemeshLinePoints& LinePoints;
+  const vtkRemeshSizingField& Size;
+  double MinimumAngle;
+  std::vector<long> Euler; ///< per patch, V - E + F on the host
+
+  vtkRemeshAdvancingFront::Counts Front;
+  vtkRemeshLocalRemesher::Counts Local;
+  vtkIdType Retries = 0;
+  bool Aborted = false;
+
+  /// What one patch made on its own: its new points, numbered from the line
+  /// points on, and its triangles.
+  struct Mesh
+  {
+    vtkRemeshStatus Result;
+    std::string Warning;
+    vtkRemeshMeshPoints Points; ///< the new points only
+    std::vector<vtkIdType> Triangles;
+    vtkRemeshAdvancingFront::Counts Front;
+    vtkRemeshLocalRemesher::Counts Local;
+    vtkIdType Retries = 0;
+  };
+
+  /// `points` holds the line points; the patches' points and triangles are
+  /// appended. `progress` gets the fraction done and returns true to abort;
+  /// `warn` gets a patch's warning, in patch order.
+  vtkRemeshStatus Execute(const std::vector<vtkRemeshHostLocator*>& locators,
+    vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    std::vector<vtkIdType>& trianglePatch,
+    const std::function<bool(double)>& progress,
+    const std::function<void(vtkIdType, const std::string&)>& warn)
+  {
+    const vtkIdType linePointCount = points.GetNumberOfPoints();
+    const vtkRemeshMeshPoints linePoints = points;
+    vtkRemeshEdgeSet lineEdges, taken;
+    for (const auto& line : this->LinePoints.Points)
+    {
+      for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      {
+        lineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(line[i], line[i + 1]));
+      }
+    }
+    // Per thread: the line points to mesh a patch on, and the host points
+    // for the octrees of the patches that thread meshes.
+    struct Workspace
+    {
+      bool Ready = false;
+      vtkRemeshMeshPoints Points;
+      vtkSmartPointer<vtkPoints> HostPoints;
+    };
+    vtkSMPThreadLocal<Workspace> workspaces;
+    const vtkIdType n = this->Patches.NumberOfPatches;
+    // Batches of a few patches per thread; the calling thread reports
+    // progress after each patch it meshes, and every thread stops taking
+    // patches once that asked to abort.
+    const vtkIdType batch = 4 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<vtkIdType> done(0);
+    std::atomic<bool> stop(false);
+    auto meshed = [&](vtkIdType count)
+    {
+      const vtkIdType total = done += count;
+      if (std::this_thread::get_id() == caller &&
+        progress(static_cast<double>(total) / static_cast<double>(n)))
+      {
+        stop = true;
+      }
+    };
+    const vtkRemeshEdgeSet none;
+    std::vector<Mesh> meshes;
+    for (vtkIdType begin = 0; begin < n && !stop; begin += batch)
+    {
+      const vtkIdType end = std::min(n, begin + batch);
+      const bool alone = n == 1; // nothing to do side by side
+      meshes.assign(static_cast<std::size_t>(end - begin), Mesh());
+      if (!alone)
+      {
+        vtkSMPTools::For(begin,
+          end,
+          1,
+          [&](vtkIdType first, vtkIdType last)
+          {
+            Workspace& workspace = workspaces.Local();
+            if (!workspace.Ready)
+            {
+              workspace.Points = linePoints;
+              workspace.HostPoints = vtkRemeshSurfaceOutput::HostPoints(this->Host);
+              workspace.Ready = true;
+            }
+            for (vtkIdType patch = first; patch < last && !stop; ++patch)
+            {
+              Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
+              workspace.Points.Truncate(linePointCount);
+              locators[patch]->SetOctreePoints(workspace.HostPoints);
+              mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
+                this->Patches, this->LinePoints, this->Size, this->Euler[patch],
+                this->MinimumAngle, workspace.Points, mesh.Triangles, mesh.Front, mesh.Local,
+                mesh.Retries, none, mesh.Warning);
+              mesh.Points = Slice(workspace.Points, linePointCount);
+              meshed(1);
+            }
+          });
+      }
+      if (stop)
+      {
+        break;
+      }
+      // Merged in order; what the patches before took decides who meshes again.
+      for (vtkIdType patch = begin; patch < end; ++patch)
+      {
+        Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
+        // Meshed here, onto the merged points (its new points go straight
+        // there): the one patch of a surface, a patch that failed on its own
+        // (it may not, seeing what the patches before it took) or took an
+        // edge that one of them took.
+        const bool here =
+          alone || !mesh.Result.Ok || TakesAny(mesh.Triangles, linePointCount, lineEdges, taken);
+        if (here)
+        {
+          mesh = Mesh();
+          mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features, this->Patches,
+            this->LinePoints, this->Size, this->Euler[patch], this->MinimumAngle, points,
+            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, mesh.Warning);
+        }
+        this->Add(mesh);
+        if (!mesh.Warning.empty())
+        {
+          warn(patch, mesh.Warning);
+        }
+        if (!mesh.Result.Ok)
+        {
+          return { false,
+            "patch " + std::to_string(patch) + " (" +
+              std::to_string(locators[patch]->GetFaces().size()) +
+              " host faces): " + mesh.Result.Message };
+        }
+        const std::size_t first = triangles.size() / 3;
+        if (here)
+        {
+          triangles.insert(triangles.end(), mesh.Triangles.begin(), mesh.Triangles.end());
+        }
+        else
+        {
+          Merge(mesh, linePointCount, points, triangles);
+        }
+        trianglePatch.resize(triangles.size() / 3, patch);
+        TakeInnerEdges(points, lineEdges, triangles, first, taken);
+        mesh = Mesh(); // its memory back
+      }
+      if (alone)
+      {
+        meshed(1);
+      }
+    }
+    if (stop)
+    {
+      this->Aborted = true;
+      return {};
+    }
+    return { true, "" };
+  }
+
+private:
+  void Add(const Mesh& mesh)
+  {
+    this->Front.Triangles += mesh.Front.Triangles;
+    this->Front.NewPoints += mesh.Front.NewPoints;
+    this->Front.ExistingPoints += mesh.Front.ExistingPoints;
+    this->Front.Retries += mesh.Front.Retries;
+    this->Front.EarClipped += mesh.Front.EarClipped;
+    this->Front.Reopened += mesh.Front.Reopened;
+    this->Front.DroppedDanglingLines += mesh.Front.DroppedDanglingLines;
+    this->Front.DroppedInnerLines += mesh.Front.DroppedInnerLines;
+    this->Local.Patches += mesh.Local.Patches;
+    this->Local.Splits += mesh.Local.Splits;
+    this->Local.Collapses += mesh.Local.Collapses;
+    this->Local.Swaps += mesh.Local.Swaps;
+    this->Local.Moves += mesh.Local.Moves;
+    this->Retries += mesh.Retries;
+  }
+
+  // The points of `points` from `first` on.
+  static vtkRemeshMeshPoints Slice(const vtkRemeshMeshPoints& points, vtkIdType first)
+  {
+    vtkRemeshMeshPoints slice;
+    const std::size_t k = static_cast<std::size_t>(first);
+    slice.X.assign(points.X.begin() + 3 * k, points.X.end());
+    slice.HostFace.assign(points.HostFace.begin() + k, points.HostFace.end());
+    slice.Bary.assign(points.Bary.begin() + 3 * k, points.Bary.end());
+    slice.Kind.assign(points.Kind.begin() + k, points.Kind.end());
+    slice.Owner.assign(points.Owner.begin() + k, points.Owner.end());
+    return slice;
+  }
+
+  // Appends a patch's new points and its triangles, renumbered after the
+  // points there.
+  static void Merge(const Mesh& mesh,
+    vtkIdType linePointCount,
+    vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles)
+  {
+    const vtkIdType shift = points.GetNumberOfPoints() - linePointCount;
+    points.X.insert(points.X.end(), mesh.Points.X.begin(), mesh.Points.X.end());
+    points.HostFace.insert(
+      points.HostFace.end(), mesh.Points.HostFace.begin(), mesh.Points.HostFace.end());
+    points.Bary.insert(points.Bary.end(), mesh.Points.Bary.begin(), mesh.Points.Bary.end());
+    points.Kind.insert(points.Kind.end(), mesh.Points.Kind.begin(), mesh.Points.Kind.end());
+    points.Owner.insert(points.Owner.end(), mesh.Points.Owner.begin(), mesh.Points.Owner.end());
+    for (vtkIdType id : mesh.Triangles)
+    {
+      triangles.push_back(id < linePointCount ? id : id + shift);
+    }
+  }
+
+  // Whether the triangles take an edge between two line points that is no
+  // line edge and is in `taken`.
+  static bool TakesAny(const std::vector<vtkIdType>& triangles,
+    vtkIdType linePointCount,
+    const vtkRemeshEdgeSet& lineEdges,
+    const vtkRemeshEdgeSet& taken)
+  {
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = triangles[t + k], b = triangles[t + (k + 1) % 3];
+        if (a < linePointCount && b < linePointCount)
+        {
+          const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(a, b);
+          if (!lineEdges.Contains(key) && taken.Contains(key))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+};
+
 // The fraction of triangle sides within [h/sqrt 2, h sqrt 2] of the size
 // asked for at their midpoints (the band of the sizing field; with a uniform
 // size, the band of the target).
@@ -538,57 +797,47 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   const double lineSeconds = timer->GetElapsedTime();
 
   // 3. An advancing front per patch, from its discretised boundary loops
-  // (local operations on its host faces where the front cannot close).
+  // (local operations on its host faces where the front cannot close);
+  // patches side by side, merged in patch order.
   timer->StartTimer();
   std::vector<vtkIdType> triangles, trianglePatch, triangleHost;
-  // One copy of the host points for the octrees of all patches.
+  // One copy of the host points for the octrees built on this thread (each
+  // thread that meshes patches side by side makes its own).
   const vtkSmartPointer<vtkPoints> hostPoints = vtkRemeshSurfaceOutput::HostPoints(host);
-  vtkRemeshAdvancingFront::Counts frontCounts;
-  vtkIdType patchRetries = 0;
-  vtkRemeshLocalRemesher::Counts localCounts;
-  // Edges between boundary points that a meshed patch uses inside itself;
-  // the patches after it may not (see vtkRemeshAdvancingFront::TakenEdges).
-  vtkRemeshEdgeSet lineEdges, takenEdges;
-  for (const auto& line : linePoints.Points)
-  {
-    for (std::size_t i = 0; i + 1 < line.size(); ++i)
-    {
-      lineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(line[i], line[i + 1]));
-    }
-  }
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
-  const std::vector<long> patchEuler = PatchEulerCharacteristics(host, patches);
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
     locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch, hostPoints));
     patchLocators.push_back(locators.back().get());
-    vtkRemeshHostLocator& locator = *locators.back();
-    locator.WalkAcceptance = 0.5 * h;
-    locator.EdgeLine = &stages.Features.EdgeLine;
-    std::string warning;
-    const std::size_t patchFirst = triangles.size() / 3;
-    const vtkRemeshStatus result = MeshPatch(locator, host, stages.Features, patches, linePoints,
-      size, patchEuler[patch], this->MinimumAngle, points, triangles, frontCounts, localCounts,
-      patchRetries, takenEdges, warning);
-    if (!warning.empty())
-    {
-      vtkWarningMacro("Patch " << patch << " (" << locator.GetFaces().size()
-                               << " host faces): " << warning << ".");
-    }
-    if (!result.Ok)
-    {
-      vtkErrorMacro("Cannot remesh patch " << patch << " (" << locator.GetFaces().size()
-                                           << " host faces): " << result.Message << ".");
-      return 0;
-    }
-    trianglePatch.resize(triangles.size() / 3, patch);
-    TakeInnerEdges(points, lineEdges, triangles, patchFirst, takenEdges);
-    if (this->ReportProgress(0.15 + 0.7 * (patch + 1.0) / patches.NumberOfPatches))
-    {
-      return 1;
-    }
+    locators.back()->WalkAcceptance = 0.5 * h;
+    locators.back()->EdgeLine = &stages.Features.EdgeLine;
   }
+  PatchMeshing meshing{ host, stages.Features, patches, linePoints, size, this->MinimumAngle,
+    PatchEulerCharacteristics(host, patches) };
+  const vtkRemeshStatus meshed = meshing.Execute(
+    patchLocators,
+    points,
+    triangles,
+    trianglePatch,
+    [this](double fraction) { return this->ReportProgress(0.15 + 0.7 * fraction); },
+    [this, &patchLocators](vtkIdType patch, const std::string& warning)
+    {
+      vtkWarningMacro("Patch " << patch << " (" << patchLocators[patch]->GetFaces().size()
+                               << " host faces): " << warning << ".");
+    });
+  if (meshing.Aborted)
+  {
+    return 1;
+  }
+  if (!meshed.Ok)
+  {
+    vtkErrorMacro("Cannot remesh " << meshed.Message << ".");
+    return 0;
+  }
+  const vtkRemeshAdvancingFront::Counts& frontCounts = meshing.Front;
+  const vtkRemeshLocalRemesher::Counts& localCounts = meshing.Local;
+  const vtkIdType patchRetries = meshing.Retries;
   timer->StopTimer();
   const double frontSeconds = timer->GetElapsedTime();
 

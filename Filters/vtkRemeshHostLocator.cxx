@@ -386,6 +386,15 @@ bool vtkRemeshHostLocator::Walk(const double x[3], vtkIdType start, vtkRemeshHos
 }
 
 //------------------------------------------------------------------------------
+void vtkRemeshHostLocator::SetOctreePoints(vtkPoints* points)
+{
+  if (!this->Octree)
+  {
+    this->Points = points;
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::BuildOctree()
 {
   if (!this->Points)

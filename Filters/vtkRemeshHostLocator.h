@@ -112,6 +112,11 @@ public:
     double closest[3],
     double bary[3]);
 
+  /// The host points the octree is built on, if it is not built yet: a
+  /// thread that meshes patches side by side with others gives its own copy
+  /// (VTK 9.1 does not document concurrent reads of one vtkPoints as safe).
+  void SetOctreePoints(vtkPoints* points);
+
   const Counts& GetCounts() const { return this->QueryCounts; }
   vtkIdType GetPatch() const { return this->Patch; }
   const std::vector<vtkIdType>& GetFaces() const { return this->Faces; }

@@ -4,6 +4,7 @@
 #include "RemeshTestShapes.h"
 #include "vtkDiscreteSurfaceRemesher.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellLocator.h"
 #include "vtkDataArray.h"
@@ -13,6 +14,8 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
@@ -121,6 +124,112 @@ TEST(DiscreteSurfaceRemesher, CubeGivesAClosedOrientedMeshOfGoodShape)
     patches.insert(static_cast<int>(patch->GetTuple1(c)));
   }
   EXPECT_EQ(patches.size(), 6u);
+}
+
+TEST(DiscreteSurfaceRemesher, PatchesMeshedSideBySideGiveTheSameMeshForAnyThreadCount)
+{
+  // A coarse sphere whose every facet is a patch: more patches than one
+  // batch of patches meshed side by side holds, with lines shared by each
+  // pair of neighbours.
+  auto sphere = RemeshTestShapes::Sphere(12, 8);
+  auto remesh = [&]()
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(sphere);
+    remesher->SetFeatureAngle(5.0);
+    remesher->SetSmallPatchArea(0.0);
+    remesher->SetRelativeEdgeLength(0.04);
+    remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    return RemeshTestChecks::Update(remesher);
+  };
+  vtkSMPTools::Initialize(1);
+  const auto one = remesh();
+  vtkSMPTools::Initialize(0);
+  const auto all = remesh();
+  ExpectValidClosedMesh(one, sphere, 2);
+  EXPECT_GT(one.Count("NumberOfPatches"), 64);
+  ASSERT_EQ(one.Mesh->GetNumberOfPoints(), all.Mesh->GetNumberOfPoints());
+  ASSERT_EQ(one.Mesh->GetNumberOfCells(), all.Mesh->GetNumberOfCells());
+  for (vtkIdType p = 0; p < one.Mesh->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    one.Mesh->GetPoint(p, a);
+    all.Mesh->GetPoint(p, b);
+    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << p;
+  }
+  for (vtkIdType c = 0; c < one.Mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType na, nb;
+    const vtkIdType *ia, *ib;
+    one.Mesh->GetCellPoints(c, na, ia);
+    all.Mesh->GetCellPoints(c, nb, ib);
+    ASSERT_TRUE(na == 3 && nb == 3 && std::equal(ia, ia + 3, ib)) << "cell " << c;
+  }
+}
+
+TEST(DiscreteSurfaceRemesher, TwoSheetsOnOneRimDoNotTakeTheSameChord)
+{
+  // A pillow: two sheets over the square [-1, 1]^2, bulging up and down,
+  // meeting at a sharp rim. With few points on the rim, both sides of it may
+  // take the same chord between two rim points, and four triangles would
+  // meet on it. The patches are meshed side by side, so the later one to
+  // merge must see the earlier one's chord and mesh again
+  // (vtkRemeshAdvancingFront::TakenEdges): at these sizes it does.
+  const int n = 6;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  auto id = [&](int sheet, int i, int j)
+  {
+    const bool rim = i == 0 || j == 0 || i == n || j == n;
+    return rim ? static_cast<vtkIdType>(j * (n + 1) + i)
+               : static_cast<vtkIdType>((n + 1) * (n + 1) * (1 + sheet) + j * (n + 1) + i);
+  };
+  for (int sheet = -1; sheet <= 1; ++sheet)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+        points->InsertNextPoint(x, y, 0.3 * (sheet < 0 ? 0.0 : sheet == 0 ? 1.0 : -1.0) *
+            (1 - x * x) * (1 - y * y));
+      }
+    }
+  }
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType a = id(sheet, i, j), b = id(sheet, i + 1, j), c = id(sheet, i + 1, j + 1),
+                        d = id(sheet, i, j + 1);
+        // Diagonals alternate, so that no triangle has its three corners on
+        // the rim (the sheets would share it).
+        const bool even = (i + j) % 2 == 0;
+        const vtkIdType up[2][3] = { { a, b, even ? c : d }, { even ? a : b, c, d } };
+        for (const auto& t : up)
+        {
+          const vtkIdType reversed[3] = { t[0], t[2], t[1] };
+          cells->InsertNextCell(3, sheet == 0 ? t : reversed);
+        }
+      }
+    }
+  }
+  vtkNew<vtkPolyData> pillow;
+  pillow->SetPoints(points);
+  pillow->SetPolys(cells);
+  for (double relative : { 0.35, 0.2, 0.1 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(pillow);
+    remesher->SetRelativeEdgeLength(relative);
+    remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ExpectValidClosedMesh(result, pillow, 2);
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << "at " << relative;
+    EXPECT_GE(result.Count("NumberOfPatches"), 2);
+  }
 }
 
 TEST(DiscreteSurfaceRemesher, SphereAndTorusKeepTheirGenus)
