@@ -16,10 +16,11 @@
  * samples per triangle it is close for meshes whose triangles are small
  * compared with the curvature radius.
  *
- * Cost: one grid per side, linear, and one closest-point query per sample
- * (about 5 per triangle of each side, a few triangles tested each), in
- * parallel (vtkSMPTools) on the shared grids; the figures are the same for
- * any thread count.
+ * Cost: one grid per side, linear, built in turn (one at a time in memory),
+ * and one closest-point query per sample (about 5 per triangle of each side,
+ * a few triangles tested each; the samples are not stored), in parallel
+ * (vtkSMPTools) on the shared grid; the figures are the same for any thread
+ * count.
  */
 #ifndef vtkRemeshFidelity_h
 #define vtkRemeshFidelity_h

@@ -203,6 +203,10 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
       this->CellTriangles[next[this->TriangleCells[k]]++] = t;
     }
   }
+  if (!this->KeepBoxes)
+  {
+    std::vector<Box>().swap(this->Boxes);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -215,7 +219,7 @@ vtkRemeshTriangleGrid::Closest vtkRemeshTriangleGrid::FindClosest(
     return best;
   }
   best.Distance = std::numeric_limits<double>::infinity();
-  const std::size_t numberOfTriangles = this->Boxes.size();
+  const std::size_t numberOfTriangles = this->Triangles->size() / 3;
   if (scratch.Seen.size() != numberOfTriangles)
   {
     scratch.Seen.assign(numberOfTriangles, 0);

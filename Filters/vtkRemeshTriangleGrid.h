@@ -43,6 +43,8 @@ public:
   /// queried by many points), the grid may have CellsPerTriangle times this
   /// many cells, smaller than the triangles, so a query tests fewer of them.
   vtkIdType MinimumCells = 0;
+  /// Off: `Boxes` is freed once the grid is built (the queries do not need it).
+  bool KeepBoxes = true;
 
   /// Builds the grid over `triangles` (3 point ids each) of `points` (3
   /// coordinates each); both must outlive the grid. A triangle with
@@ -79,7 +81,7 @@ public:
   double Origin[3] = { 0, 0, 0 };
   double CellSize = 1.0;
   vtkIdType Dimensions[3] = { 1, 1, 1 };
-  std::vector<Box> Boxes;                                    ///< per triangle, grown by the slack
+  std::vector<Box> Boxes; ///< per triangle, grown by the slack (empty without KeepBoxes)
   std::vector<vtkIdType> TriangleCellOffsets, TriangleCells; ///< triangle -> cells
   std::vector<vtkIdType> CellOffsets, CellTriangles;         ///< cell -> triangles, ascending
 
