@@ -146,6 +146,7 @@ import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -205,24 +206,36 @@ def surface_files(root, with_defects, max_bytes, only):
 
 
 def run_tool(command, timeout, env):
-    """Run one tool process; return (status, message, wall seconds)."""
+    """Run one tool process; return (status, message, wall seconds, peak resident MB or None)."""
     start = time.monotonic()
-    try:
-        done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              stdin=subprocess.DEVNULL, timeout=timeout, env=env)
-    except subprocess.TimeoutExpired:
-        return "TIMEOUT", "no exit after %g s" % timeout, time.monotonic() - start
-    except OSError as error:  # e.g. the executable is being relinked
-        return "FAIL", "cannot start the tool: %s" % error, time.monotonic() - start
+    with tempfile.TemporaryFile() as err:
+        try:
+            process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=err,
+                                       stdin=subprocess.DEVNULL, env=env)
+        except OSError as error:  # e.g. the executable is being relinked
+            return "FAIL", "cannot start the tool: %s" % error, time.monotonic() - start, None
+        # wait4 gives this one child's resource use (its peak resident set).
+        while True:
+            pid, code, usage = os.wait4(process.pid, os.WNOHANG)
+            if pid == process.pid:
+                break
+            if time.monotonic() - start > timeout:
+                process.kill()
+                os.wait4(process.pid, 0)
+                return "TIMEOUT", "no exit after %g s" % timeout, time.monotonic() - start, None
+            time.sleep(0.005)
+        process.returncode = os.waitstatus_to_exitcode(code)
+        err.seek(0)
+        stderr = err.read().decode("utf-8", "replace")
     wall = time.monotonic() - start
-    if done.returncode < 0:
-        return "CRASH", "signal %d" % -done.returncode, wall
-    if done.returncode != 0:
-        stderr = done.stderr.decode("utf-8", "replace")
+    peak = usage.ru_maxrss / 1024.0  # kB on Linux
+    if process.returncode < 0:
+        return "CRASH", "signal %d" % -process.returncode, wall, peak
+    if process.returncode != 0:
         errors = [line[len(ERROR_PREFIX):] for line in stderr.splitlines() if line.startswith(ERROR_PREFIX)]
-        message = errors[0] if errors else "exit %d: %s" % (done.returncode, stderr.strip()[:200])
-        return "FAIL", message, wall
-    return "ok", "", wall
+        message = errors[0] if errors else "exit %d: %s" % (process.returncode, stderr.strip()[:200])
+        return "FAIL", message, wall, peak
+    return "ok", "", wall, peak
 
 
 SYSTEM_LIBRARY_DIRS = ("/lib/", "/lib64/", "/usr/")
@@ -707,6 +720,7 @@ COLUMNS = [  # header, width, row -> text
     ("ridge s/k", 11, lambda r: "%s/%s" % (fmt(r.get("ridges_sharp"), "%.3f"), fmt(r.get("ridges_kept"), "%.3f"))),
     ("moved/undone", 13, lambda r: "%s/%s" % (fmt(r.get("moved"), "%d"), fmt(r.get("undone"), "%d"))),
     ("tri/s", 8, lambda r: fmt(r.get("triangles_per_s"), "%.0f")),
+    ("MB", 6, lambda r: fmt(r.get("peak_mb"), "%.0f")),
     ("valid", 10, lambda r: r.get("valid") or "-"),
 ]
 
@@ -739,7 +753,7 @@ def prepare_reference(args, relative):
     remove_stale(output, report)
     command = [args.run_tool, os.path.join(args.data, relative), output, "--features-only", "--quiet",
                "--report", report] + args.tool_extra
-    status, message, _ = run_tool(command, args.timeout, args.env)
+    status, message, _, _ = run_tool(command, args.timeout, args.env)
     if status != "ok":
         return None, "%s %s" % (status, message)
     try:
@@ -763,9 +777,9 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
                "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra
     if mode != "none":
         command += ["--recovery", mode]
-    status, message, wall = run_tool(command, args.timeout, args.env)
+    status, message, wall, peak = run_tool(command, args.timeout, args.env)
     row = {"file": relative, "relative": relative_length, "status": status, "message": message,
-           "wall_s": wall, "command": command, "reference_problem": ref_problem or None,
+           "wall_s": wall, "peak_mb": peak, "command": command, "reference_problem": ref_problem or None,
            "recovery": mode}
     if ref is not None:
         row["boundary_in"] = ref.info["boundary_edges"]
@@ -924,6 +938,7 @@ def main(argv=None):
     valid = [r for r in ok if r.get("valid") == "yes"]
     qualities = [r["mean_quality"] for r in valid if r.get("mean_quality") is not None]
     speeds = [r["triangles_per_s"] for r in ok if r.get("triangles_per_s") is not None]
+    peaks = [r["peak_mb"] for r in ok if r.get("peak_mb") is not None]
     failing = sorted({r["file"] for r in rows if r["status"] != "ok"})
     invalid_ok = [r for r in ok if r.get("valid") not in ("yes", "no-ref")]
     summary = {
@@ -931,6 +946,8 @@ def main(argv=None):
         "median_mean_quality_valid": statistics.median(qualities) if qualities else None,
         "median_triangles_per_s": statistics.median(speeds) if speeds else None,
         "seconds": stage_seconds(ok),
+        "peak_mb": {"median": statistics.median(peaks) if peaks else None,
+                    "largest": max(peaks) if peaks else None},
         "failing_files": failing,
         "exit0_invalid": ["%s @ %g (%s): %s" % (r["file"], r["relative"], r["recovery"], r["valid"])
                           for r in invalid_ok],
@@ -958,6 +975,8 @@ def main(argv=None):
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
     print("seconds over the ok runs: meshing (%s) %.2f, fidelity measurement %.2f"
           % (" + ".join(SPEED_TIMINGS), summary["seconds"]["meshing"], summary["seconds"]["fidelity"]))
+    print("peak resident memory of a run (ok runs): median %s MB, largest %s MB"
+          % (fmt(summary["peak_mb"]["median"], "%.0f"), fmt(summary["peak_mb"]["largest"], "%.0f")))
 
     def median_of(key):
         values = [r[key] for r in valid if r.get(key) is not None]
