@@ -448,13 +448,11 @@ struct PatchMeshing
         lineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(line[i], line[i + 1]));
       }
     }
-    // Per thread: the line points to mesh a patch on, and the host points
-    // for the octrees of the patches that thread meshes.
+    // Per thread: the line points to mesh a patch on.
     struct Workspace
     {
       bool Ready = false;
       vtkRemeshMeshPoints Points;
-      vtkSmartPointer<vtkPoints> HostPoints;
     };
     vtkSMPThreadLocal<Workspace> workspaces;
     const vtkIdType n = this->Patches.NumberOfPatches;
@@ -492,14 +490,12 @@ struct PatchMeshing
             if (!workspace.Ready)
             {
               workspace.Points = linePoints;
-              workspace.HostPoints = vtkRemeshSurfaceOutput::HostPoints(this->Host);
               workspace.Ready = true;
             }
             for (vtkIdType patch = first; patch < last && !stop; ++patch)
             {
               Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
               workspace.Points.Truncate(linePointCount);
-              locators[patch]->SetOctreePoints(workspace.HostPoints);
               mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
                 this->Patches, this->LinePoints, this->Size, this->Euler[patch],
                 this->MinimumAngle, workspace.Points, mesh.Triangles, mesh.Front, mesh.Local,
@@ -801,14 +797,11 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // patches side by side, merged in patch order.
   timer->StartTimer();
   std::vector<vtkIdType> triangles, trianglePatch, triangleHost;
-  // One copy of the host points for the octrees built on this thread (each
-  // thread that meshes patches side by side makes its own).
-  const vtkSmartPointer<vtkPoints> hostPoints = vtkRemeshSurfaceOutput::HostPoints(host);
   std::vector<std::unique_ptr<vtkRemeshHostLocator>> locators;
   std::vector<vtkRemeshHostLocator*> patchLocators;
   for (vtkIdType patch = 0; patch < patches.NumberOfPatches; ++patch)
   {
-    locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch, hostPoints));
+    locators.emplace_back(new vtkRemeshHostLocator(host, patches, patch));
     patchLocators.push_back(locators.back().get());
     locators.back()->WalkAcceptance = 0.5 * h;
     locators.back()->EdgeLine = &stages.Features.EdgeLine;

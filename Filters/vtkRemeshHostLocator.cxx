@@ -23,7 +23,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRemeshHostSurface.h"
-#include "vtkRemeshSurfaceOutput.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,14 +38,12 @@ double Dot(const double a[3], const double b[3])
 //------------------------------------------------------------------------------
 vtkRemeshHostLocator::vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
   const vtkRemeshPatches& patches,
-  vtkIdType patch,
-  vtkPoints* points)
+  vtkIdType patch)
   : Host(host)
   , FacePatch(patches.FacePatch)
   , Patch(patch)
   , Faces(patches.PatchFaces.GetRow(patch),
       patches.PatchFaces.GetRow(patch) + patches.PatchFaces.GetRowSize(patch))
-  , Points(points)
 {
 }
 
@@ -386,28 +383,36 @@ bool vtkRemeshHostLocator::Walk(const double x[3], vtkIdType start, vtkRemeshHos
 }
 
 //------------------------------------------------------------------------------
-void vtkRemeshHostLocator::SetOctreePoints(vtkPoints* points)
-{
-  if (!this->Octree)
-  {
-    this->Points = points;
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::BuildOctree()
 {
-  if (!this->Points)
-  {
-    this->Points = vtkRemeshSurfaceOutput::HostPoints(this->Host);
-  }
+  // The patch's own vertices, renumbered: no VTK object is shared with the
+  // locators of other patches, which may build theirs on other threads.
+  std::unordered_map<vtkIdType, vtkIdType> compact;
+  compact.reserve(this->Faces.size());
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
   vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(this->Faces.size()),
+    3 * static_cast<vtkIdType>(this->Faces.size()));
   for (vtkIdType f : this->Faces)
   {
-    polys->InsertNextCell(3, this->Host.Triangles.data() + 3 * f);
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType vertex = this->Host.Triangles[3 * f + k];
+      const auto inserted = compact.emplace(vertex, coordinates->GetNumberOfTuples());
+      if (inserted.second)
+      {
+        coordinates->InsertNextTuple(this->Host.GetPoint(vertex));
+      }
+      ids[k] = inserted.first->second;
+    }
+    polys->InsertNextCell(3, ids);
   }
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
   vtkNew<vtkPolyData> patch;
-  patch->SetPoints(this->Points);
+  patch->SetPoints(points);
   patch->SetPolys(polys);
   this->Octree = vtkSmartPointer<vtkCellLocator>::New();
   this->Octree->SetDataSet(patch);

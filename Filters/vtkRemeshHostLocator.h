@@ -16,8 +16,9 @@
  * only when neither answers. Counts of each kind are kept.
  *
  * Cost: a walk is a few steps when the hint is close; the octree is built
- * once per patch in O(n log n). Not thread-safe: one locator per thread (it
- * keeps counts and a scratch cell).
+ * once per patch in O(n log n), on a copy of the patch's own vertices. One
+ * thread at a time per locator (it keeps counts and a scratch cell); the
+ * locators of different patches may work on different threads at once.
  */
 #ifndef vtkRemeshHostLocator_h
 #define vtkRemeshHostLocator_h
@@ -32,7 +33,6 @@
 
 class vtkCellLocator;
 class vtkGenericCell;
-class vtkPoints;
 class vtkRemeshHostSurface;
 
 /// Where a point lands on the host.
@@ -56,12 +56,11 @@ public:
   };
 
   /// Locator over the faces of `patch` (from patches.PatchFaces); `host` and
-  /// `patches` must outlive it. `points` (the host's points as a vtkPoints,
-  /// shared by the locators of all patches) is built on demand when null.
-  vtkRemeshHostLocator(const vtkRemeshHostSurface& host,
-    const vtkRemeshPatches& patches,
-    vtkIdType patch,
-    vtkPoints* points = nullptr);
+  /// `patches` must outlive it. Locators of different patches share nothing
+  /// they write (each octree has its own copy of its patch's vertices), so
+  /// they may be used on different threads at once.
+  vtkRemeshHostLocator(
+    const vtkRemeshHostSurface& host, const vtkRemeshPatches& patches, vtkIdType patch);
   ~vtkRemeshHostLocator();
   vtkRemeshHostLocator(const vtkRemeshHostLocator&) = delete;
   vtkRemeshHostLocator& operator=(const vtkRemeshHostLocator&) = delete;
@@ -112,11 +111,6 @@ public:
     double closest[3],
     double bary[3]);
 
-  /// The host points the octree is built on, if it is not built yet: a
-  /// thread that meshes patches side by side with others gives its own copy
-  /// (VTK 9.1 does not document concurrent reads of one vtkPoints as safe).
-  void SetOctreePoints(vtkPoints* points);
-
   const Counts& GetCounts() const { return this->QueryCounts; }
   vtkIdType GetPatch() const { return this->Patch; }
   const std::vector<vtkIdType>& GetFaces() const { return this->Faces; }
@@ -136,7 +130,6 @@ private:
   std::unordered_map<vtkIdType, std::array<vtkIdType, 3>> CornerSlots;
   void BuildNormals();
   vtkIdType Slot(vtkIdType face, int k) const; ///< normal slot of a face corner
-  vtkSmartPointer<vtkPoints> Points;
   vtkSmartPointer<vtkCellLocator> Octree;
   /// Scratch cell of the octree queries, made with the octree: a
   /// vtkGenericCell per query cost more than the query itself.
