@@ -5,6 +5,8 @@
 #include "vtkMath.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshVector.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <array>
@@ -501,7 +503,10 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   }
   const vtkIdType n = points.GetNumberOfPoints();
   std::vector<vtkIdType> offsets, incident;
-  std::vector<vtkIdType> ring;
+  struct
+  {
+    std::vector<vtkIdType> Offsets, Values;
+  } patchPoints;
   auto smoothAndSwap = [&]()
   {
     const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
@@ -524,116 +529,158 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
         incident[fill[triangles[3 * t + k]]++] = t;
       }
     }
+    // The interior points of each patch in ascending order, the patches
+    // side by side: a point's ring is its own patch's triangles, whose
+    // other points are its patch's or line points (which stay), so each
+    // patch moves as it would alone and the result is the same as one pass
+    // over all points in order, for any number of threads.
+    patchPoints.Offsets.assign(locators.size() + 1, 0);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      if (points.Kind[v] != vtkRemeshPointKind::Interior || offsets[v + 1] == offsets[v] ||
-        (this->Active && !(*this->Active)[v]))
+      if (points.Kind[v] == vtkRemeshPointKind::Interior && offsets[v + 1] > offsets[v] &&
+        (!this->Active || (*this->Active)[v]))
       {
-        continue;
+        ++patchPoints.Offsets[points.Owner[v] + 1];
       }
-      vtkRemeshHostLocator* locator = locators[points.Owner[v]];
-      // The centre of the neighbours, and the worst triangle now.
-      ring.clear();
-      double hostNormal[3];
-      locator->Normal(points.HostFace[v], points.Bary.data() + 3 * v, hostNormal);
-      double worst = 1.0;
-      for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
+    }
+    for (std::size_t patch = 0; patch < locators.size(); ++patch)
+    {
+      patchPoints.Offsets[patch + 1] += patchPoints.Offsets[patch];
+    }
+    patchPoints.Values.resize(static_cast<std::size_t>(patchPoints.Offsets.back()));
+    std::vector<vtkIdType> next(patchPoints.Offsets.begin(), patchPoints.Offsets.end() - 1);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      if (points.Kind[v] == vtkRemeshPointKind::Interior && offsets[v + 1] > offsets[v] &&
+        (!this->Active || (*this->Active)[v]))
       {
-        const vtkIdType* t = triangles.data() + 3 * incident[i];
-        worst = std::min(worst,
-          Quality(points.GetPoint(t[0]), points.GetPoint(t[1]), points.GetPoint(t[2]), hostNormal));
-        for (int k = 0; k < 3; ++k)
+        patchPoints.Values[next[points.Owner[v]]++] = v;
+      }
+    }
+    vtkSMPThreadLocal<Counts> movedPerThread;
+    vtkSMPThreadLocal<std::vector<vtkIdType>> rings;
+    vtkSMPTools::For(0,
+      static_cast<vtkIdType>(locators.size()),
+      1,
+      [&](vtkIdType firstPatch, vtkIdType lastPatch)
+      {
+        Counts& tally = movedPerThread.Local();
+        std::vector<vtkIdType>& ring = rings.Local();
+        for (vtkIdType patch = firstPatch; patch < lastPatch; ++patch)
         {
-          if (t[k] != v)
+          for (vtkIdType k = patchPoints.Offsets[patch]; k < patchPoints.Offsets[patch + 1]; ++k)
           {
-            ring.push_back(t[k]);
+            const vtkIdType v = patchPoints.Values[k];
+            vtkRemeshHostLocator* locator = locators[points.Owner[v]];
+            // The centre of the neighbours, and the worst triangle now.
+            ring.clear();
+            double hostNormal[3];
+            locator->Normal(points.HostFace[v], points.Bary.data() + 3 * v, hostNormal);
+            double worst = 1.0;
+            for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
+            {
+              const vtkIdType* t = triangles.data() + 3 * incident[i];
+              worst = std::min(worst,
+                Quality(points.GetPoint(t[0]), points.GetPoint(t[1]), points.GetPoint(t[2]), hostNormal));
+              for (int k = 0; k < 3; ++k)
+              {
+                if (t[k] != v)
+                {
+                  ring.push_back(t[k]);
+                }
+              }
+            }
+            std::sort(ring.begin(), ring.end());
+            ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+            double centre[3] = { 0, 0, 0 };
+            for (vtkIdType w : ring)
+            {
+              const double* x = points.GetPoint(w);
+              for (int c = 0; c < 3; ++c)
+              {
+                centre[c] += x[c] / static_cast<double>(ring.size());
+              }
+            }
+            // A second target: the mean of the positions that would make each
+            // triangle around equilateral on its far edge (better angles than the
+            // plain centre next to lines). Half-way moves gave nothing more.
+            double apex[3] = { 0, 0, 0 };
+            for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
+            {
+              const vtkIdType* t = triangles.data() + 3 * incident[i];
+              const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+              const double* a = points.GetPoint(t[(k + 1) % 3]);
+              const double* b = points.GetPoint(t[(k + 2) % 3]);
+              const double e[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+              double left[3];
+              vtkMath::Cross(hostNormal, e, left);
+              vtkMath::Normalize(left);
+              const double height = 0.5 * std::sqrt(3.0) * vtkMath::Norm(e);
+              for (int c = 0; c < 3; ++c)
+              {
+                apex[c] += (0.5 * (a[c] + b[c]) + height * left[c]) /
+                           static_cast<double>(offsets[v + 1] - offsets[v]);
+              }
+            }
+            double old[3];
+            std::copy(points.X.begin() + 3 * v, points.X.begin() + 3 * v + 3, old);
+            double targets[2][3];
+            for (int c = 0; c < 3; ++c)
+            {
+              targets[0][c] = apex[c];
+              targets[1][c] = centre[c];
+            }
+            // Each target projected onto the patch; kept only if no triangle
+            // around gets worse than the worst one was, or turns against the host.
+            double bestWorst = worst;
+            vtkRemeshHostPoint best;
+            for (const auto& target : targets)
+            {
+              const vtkRemeshHostPoint moved = locator->Project(target, points.HostFace[v]);
+              if (moved.Face < 0)
+              {
+                continue;
+              }
+              double movedNormal[3];
+              locator->Normal(moved.Face, moved.Bary, movedNormal);
+              std::copy(moved.X, moved.X + 3, points.X.begin() + 3 * v);
+              double worstAfter = 1.0;
+              bool facing = true;
+              for (vtkIdType i = offsets[v]; i < offsets[v + 1] && facing; ++i)
+              {
+                const vtkIdType* t = triangles.data() + 3 * incident[i];
+                const double* a = points.GetPoint(t[0]);
+                const double* b = points.GetPoint(t[1]);
+                const double* c = points.GetPoint(t[2]);
+                double cosine = 0.0;
+                worstAfter = std::min(worstAfter, Quality(a, b, c, movedNormal, &cosine));
+                facing = cosine > 0.5;
+              }
+              if (facing && worstAfter > bestWorst)
+              {
+                bestWorst = worstAfter;
+                best = moved;
+              }
+            }
+            if (best.Face >= 0)
+            {
+              std::copy(best.X, best.X + 3, points.X.begin() + 3 * v);
+              points.HostFace[v] = best.Face;
+              std::copy(best.Bary, best.Bary + 3, points.Bary.begin() + 3 * v);
+              ++tally.Moves;
+            }
+            else
+            {
+              std::copy(old, old + 3, points.X.begin() + 3 * v);
+              ++tally.RejectedMoves;
+            }
           }
         }
-      }
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      double centre[3] = { 0, 0, 0 };
-      for (vtkIdType w : ring)
-      {
-        const double* x = points.GetPoint(w);
-        for (int c = 0; c < 3; ++c)
-        {
-          centre[c] += x[c] / static_cast<double>(ring.size());
-        }
-      }
-      // A second target: the mean of the positions that would make each
-      // triangle around equilateral on its far edge (better angles than the
-      // plain centre next to lines). Half-way moves gave nothing more.
-      double apex[3] = { 0, 0, 0 };
-      for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
-      {
-        const vtkIdType* t = triangles.data() + 3 * incident[i];
-        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        const double* a = points.GetPoint(t[(k + 1) % 3]);
-        const double* b = points.GetPoint(t[(k + 2) % 3]);
-        const double e[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        double left[3];
-        vtkMath::Cross(hostNormal, e, left);
-        vtkMath::Normalize(left);
-        const double height = 0.5 * std::sqrt(3.0) * vtkMath::Norm(e);
-        for (int c = 0; c < 3; ++c)
-        {
-          apex[c] += (0.5 * (a[c] + b[c]) + height * left[c]) /
-                     static_cast<double>(offsets[v + 1] - offsets[v]);
-        }
-      }
-      double old[3];
-      std::copy(points.X.begin() + 3 * v, points.X.begin() + 3 * v + 3, old);
-      double targets[2][3];
-      for (int c = 0; c < 3; ++c)
-      {
-        targets[0][c] = apex[c];
-        targets[1][c] = centre[c];
-      }
-      // Each target projected onto the patch; kept only if no triangle
-      // around gets worse than the worst one was, or turns against the host.
-      double bestWorst = worst;
-      vtkRemeshHostPoint best;
-      for (const auto& target : targets)
-      {
-        const vtkRemeshHostPoint moved = locator->Project(target, points.HostFace[v]);
-        if (moved.Face < 0)
-        {
-          continue;
-        }
-        double movedNormal[3];
-        locator->Normal(moved.Face, moved.Bary, movedNormal);
-        std::copy(moved.X, moved.X + 3, points.X.begin() + 3 * v);
-        double worstAfter = 1.0;
-        bool facing = true;
-        for (vtkIdType i = offsets[v]; i < offsets[v + 1] && facing; ++i)
-        {
-          const vtkIdType* t = triangles.data() + 3 * incident[i];
-          const double* a = points.GetPoint(t[0]);
-          const double* b = points.GetPoint(t[1]);
-          const double* c = points.GetPoint(t[2]);
-          double cosine = 0.0;
-          worstAfter = std::min(worstAfter, Quality(a, b, c, movedNormal, &cosine));
-          facing = cosine > 0.5;
-        }
-        if (facing && worstAfter > bestWorst)
-        {
-          bestWorst = worstAfter;
-          best = moved;
-        }
-      }
-      if (best.Face >= 0)
-      {
-        std::copy(best.X, best.X + 3, points.X.begin() + 3 * v);
-        points.HostFace[v] = best.Face;
-        std::copy(best.Bary, best.Bary + 3, points.Bary.begin() + 3 * v);
-        ++counts.Moves;
-      }
-      else
-      {
-        std::copy(old, old + 3, points.X.begin() + 3 * v);
-        ++counts.RejectedMoves;
-      }
+      });
+    for (const Counts& tally : movedPerThread)
+    {
+      counts.Moves += tally.Moves;
+      counts.RejectedMoves += tally.RejectedMoves;
     }
     if (full)
     {
