@@ -30,26 +30,37 @@ def main(argv=None):
     args = parser.parse_args(argv)
     with open(args.sweep) as stream:
         rows = json.load(stream)["rows"]
-    print("| file | h | tris | mean q | q<0.5 | min angle | away from corners | in band "
-          "| d out/h | d in/h | recall | precision | x | x in | local | tri/s | result |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+    columns = (  # header, row -> text
+        ("tris", lambda r: fmt(r.get("triangles"), "%d")),
+        ("mean q", lambda r: fmt(r.get("mean_quality"), "%.3f")),
+        ("q<0.5", lambda r: fmt(r.get("low_quality_fraction"), "%.4f")),
+        ("min angle", lambda r: fmt(r.get("minimum_angle"), "%.1f")),
+        ("min away from corners", lambda r: fmt(r.get("minimum_angle_away_from_corners"), "%.1f")),
+        ("max away from corners", lambda r: fmt(r.get("maximum_angle_away_from_corners"), "%.1f")),
+        ("in band", lambda r: fmt(r.get("edges_in_band"), "%.3f")),
+        ("d out/h", lambda r: fmt(r.get("dmax_h"), "%.2g")),
+        ("d mean/h", lambda r: fmt(r.get("dmean_h"), "%.2g")),
+        ("d in/h", lambda r: fmt(r.get("dback_max_h"), "%.2f")),
+        ("recall", lambda r: fmt(r.get("feature_recall"), "%.3f")),
+        ("precision", lambda r: fmt(r.get("feature_precision"), "%.3f")),
+        ("x", lambda r: fmt(r.get("intersecting_pairs"), "%d")),
+        ("x in", lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
+        ("folds", lambda r: fmt(r.get("folds"), "%d")),
+        ("local", lambda r: fmt(((r.get("report") or {}).get("mesh") or {}).get("local_remeshed_patches"), "%d")),
+        ("tri/s", lambda r: fmt(r.get("triangles_per_s"), "%.0f")),
+        ("MB", lambda r: fmt(r.get("peak_mb"), "%.0f")),
+    )
+    print("| file | h | " + " | ".join(name for name, _ in columns) + " | result |")
+    print("|---|---|" + "---:|" * len(columns) + "---|")
     for r in rows:
         h = "d/%d" % round(1.0 / r["relative"])
         if r["status"] != "ok":
             message = (r.get("message") or r["status"]).replace("|", "/")
-            print("| %s | %s | - | - | - | - | - | - | - | - | - | - | - | - | - | - | %s |"
-                  % (r["file"], h, message[:90]))
+            print("| %s | %s | " % (r["file"], h) + " | ".join("-" for _ in columns) +
+                  " | %s |" % message[:90])
             continue
-        mesh = (r.get("report") or {}).get("mesh", {})
-        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["file"], h, fmt(r.get("triangles"), "%d"), fmt(r.get("mean_quality"), "%.3f"),
-            fmt(r.get("low_quality_fraction"), "%.4f"), fmt(r.get("minimum_angle"), "%.1f"),
-            fmt(r.get("minimum_angle_away_from_corners"), "%.1f"), fmt(r.get("edges_in_band"), "%.3f"),
-            fmt(r.get("dmax_h"), "%.2g"), fmt(r.get("dback_max_h"), "%.2f"),
-            fmt(r.get("feature_recall"), "%.3f"), fmt(r.get("feature_precision"), "%.3f"),
-            fmt(r.get("intersecting_pairs"), "%d"), fmt(r.get("intersecting_pairs_in"), "%d"),
-            fmt(mesh.get("local_remeshed_patches"), "%d"), fmt(r.get("triangles_per_s"), "%.0f"),
-            "valid" if r.get("valid") == "yes" else "INVALID (%s)" % r.get("valid")))
+        print("| %s | %s | " % (r["file"], h) + " | ".join(text(r) for _, text in columns) +
+              " | %s |" % ("valid" if r.get("valid") == "yes" else "INVALID (%s)" % r.get("valid")))
     if not args.timings:
         return 0
     stages = ("prepare", "features", "lines", "mesh", "improvement", "recovery", "assembly")
