@@ -224,9 +224,14 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   vtkRemeshLocalRemesher::Counts& localCounts,
   vtkIdType& retries,
   const vtkRemeshEdgeSet& taken,
-  std::string& warning)
+  std::string& warning,
+  const std::function<bool(double)>& progress = nullptr)
 {
   warning.clear();
+  // `progress` (the fraction of the front done; true: stop) stops every
+  // attempt: the patch then fails with "aborted".
+  bool stopped = false;
+  const vtkRemeshStatus aborted{ false, "aborted" };
   const vtkIdType patch = locator.GetPatch();
   const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
   const std::size_t first = triangles.size() / 3;
@@ -260,8 +265,16 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.TakenEdges = &taken;
       advancing.StuckLinePoints = &stuck;
       advancing.RejectTurnedTriangles = rejectTurned;
+      if (progress)
+      {
+        advancing.Progress = [&](double fraction)
+        {
+          stopped = stopped || progress(fraction);
+          return stopped;
+        };
+      }
       result = advancing.Execute(locator, attemptSize, sides, points, triangles, frontCounts);
-      if (result.Ok)
+      if (result.Ok || stopped)
       {
         break;
       }
@@ -288,6 +301,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     }
     restart();
     const vtkRemeshStatus advanced = advance(front, 4);
+    if (stopped)
+    {
+      return aborted;
+    }
     if (advanced.Ok)
     {
       // The corners the front cannot see go into its triangles.
@@ -304,9 +321,9 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
                              kept.Message + "), and so did the front: " + advanced.Message };
   }
   const vtkRemeshStatus advanced = advance(front, 4);
-  if (advanced.Ok)
+  if (advanced.Ok || stopped)
   {
-    return advanced;
+    return stopped ? aborted : advanced;
   }
   // Where the front got stuck at an inner line of the patch, that line is
   // given up and the front runs again (a few times, each time without the
@@ -335,6 +352,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     }
     restart();
     without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
+    if (stopped)
+    {
+      return aborted;
+    }
   }
   if (without.Ok)
   {
@@ -354,6 +375,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // Last: a closed front with triangles turned over is better than none.
   restart();
   const vtkRemeshStatus turned = advance(front, 4, false);
+  if (stopped)
+  {
+    return aborted;
+  }
   if (turned.Ok)
   {
     warning = "the advancing front could not close (" + advanced.Message +
@@ -472,6 +497,16 @@ struct PatchMeshing
         stop = true;
       }
     };
+    // Within a patch's front: the calling thread reports, every thread stops.
+    const std::function<bool(double)> within = [&](double fraction)
+    {
+      if (std::this_thread::get_id() == caller &&
+        progress((static_cast<double>(done) + fraction) / static_cast<double>(n)))
+      {
+        stop = true;
+      }
+      return stop.load();
+    };
     const vtkRemeshEdgeSet none;
     std::vector<Mesh> meshes;
     for (vtkIdType begin = 0; begin < n && !stop; begin += batch)
@@ -499,7 +534,7 @@ struct PatchMeshing
               mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
                 this->Patches, this->LinePoints, this->Size, this->Euler[patch],
                 this->MinimumAngle, workspace.Points, mesh.Triangles, mesh.Front, mesh.Local,
-                mesh.Retries, none, mesh.Warning);
+                mesh.Retries, none, mesh.Warning, within);
               mesh.Points = Slice(workspace.Points, linePointCount);
               meshed(1);
             }
@@ -524,7 +559,12 @@ struct PatchMeshing
           mesh = Mesh();
           mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features, this->Patches,
             this->LinePoints, this->Size, this->Euler[patch], this->MinimumAngle, points,
-            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, mesh.Warning);
+            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, mesh.Warning, within);
+          if (stop)
+          {
+            this->Aborted = true;
+            return {};
+          }
         }
         this->Add(mesh);
         if (!mesh.Warning.empty())

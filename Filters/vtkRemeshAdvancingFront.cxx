@@ -153,6 +153,7 @@ public:
   /// the grid is dense over the box when that is not much larger.
   void SetBounds(const double low[3], const double high[3], double triangles)
   {
+    this->ExpectedTriangles = triangles;
     std::int64_t lo[3], hi[3];
     for (int c = 0; c < 3; ++c)
     {
@@ -172,6 +173,8 @@ public:
   /// Writes the patch's triangles and the live sides (legacy VTK, ASCII).
   void Dump(const std::string& path) const;
   std::size_t FirstTriangle; ///< where this patch's triangles start
+  double ExpectedTriangles = 0.0; ///< from the patch's area, for Options.Progress
+  bool Aborted = false;           ///< Options.Progress asked to stop
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
   std::size_t LiveSides() const { return this->LiveCount; }
@@ -1549,6 +1552,14 @@ bool Front::Advance(vtkIdType maximumTriangles)
     }
     if (this->TrySide(top.second))
     {
+      const std::size_t made = this->Triangles.size() / 3 - this->FirstTriangle;
+      if (this->Options.Progress && made % 1024 == 0 &&
+        this->Options.Progress(std::min(0.99,
+          static_cast<double>(made) / std::max(1.0, this->ExpectedTriangles))))
+      {
+        this->Aborted = true;
+        return false;
+      }
       continue;
     }
     Side& failed = this->Sides[top.second];
@@ -2123,6 +2134,10 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   {
     if (!state.Advance(limit))
     {
+      if (state.Aborted)
+      {
+        return { false, "aborted" };
+      }
       return { false,
         "the front did not converge (more than " + std::to_string(limit) + " triangles)" };
     }

@@ -29,8 +29,9 @@
 #include "vtkRemeshTypes.h"                          // for the structs
 #include "vtkType.h"                                 // for VTK_LONG_MAX
 
-#include <array>  // for std::array
-#include <vector> // for std::vector
+#include <array>      // for std::array
+#include <functional> // for std::function
+#include <vector>     // for std::vector
 
 class vtkRemeshEdgeSet;
 class vtkRemeshHostLocator;
@@ -73,6 +74,10 @@ public:
   /// A closed front with a triangle turned over (facing against the host
   /// and its points' normals) does not count as meshed.
   bool RejectTurnedTriangles = true;
+  /// If set, called every 1024 triangles with the fraction of the triangles
+  /// the patch's area asks for that are made (below 1); returning true stops
+  /// the front, and Execute() fails with the message "aborted".
+  std::function<bool(double)> Progress;
 
   /// The triangles from `first` on must form a surface with the patch's
   /// boundary and topology: every edge on two triangles that run along it in

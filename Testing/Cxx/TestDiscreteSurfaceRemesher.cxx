@@ -4,9 +4,11 @@
 #include "RemeshTestShapes.h"
 #include "vtkDiscreteSurfaceRemesher.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellLocator.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -230,6 +232,50 @@ TEST(DiscreteSurfaceRemesher, TwoSheetsOnOneRimDoNotTakeTheSameChord)
     EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << "at " << relative;
     EXPECT_GE(result.Count("NumberOfPatches"), 2);
   }
+}
+
+TEST(DiscreteSurfaceRemesher, AbortStopsTheFrontOfOnePatchMidway)
+{
+  // One patch of about 24 k triangles: progress comes from inside its front
+  // (every 1024 triangles), and an abort there stops it.
+  auto sphere = RemeshTestShapes::Sphere(48, 24);
+  struct Watch
+  {
+    vtkDiscreteSurfaceRemesher* Filter = nullptr;
+    std::vector<double> Seen;
+  } watch;
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  watch.Filter = remesher;
+  remesher->SetInputData(sphere);
+  remesher->SetRelativeEdgeLength(0.01);
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&watch);
+  observer->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* w = static_cast<Watch*>(client);
+      const double fraction = *static_cast<double*>(data);
+      w->Seen.push_back(fraction);
+      if (fraction > 0.2 && fraction < 0.85)
+      {
+        w->Filter->SetAbortExecute(1);
+      }
+    });
+  remesher->AddObserver(vtkCommand::ProgressEvent, observer);
+  remesher->Update();
+  EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
+  // Reports from inside the front, and none after the abort but the
+  // executive's final 1.
+  std::size_t inside = 0, after = 0;
+  bool stopped = false;
+  for (double fraction : watch.Seen)
+  {
+    inside += fraction > 0.15 && fraction < 0.85 ? 1 : 0;
+    after += stopped && fraction < 1.0 ? 1 : 0;
+    stopped = stopped || (fraction > 0.2 && fraction < 0.85);
+  }
+  EXPECT_GE(inside, 1u);
+  EXPECT_EQ(after, 0u);
 }
 
 TEST(DiscreteSurfaceRemesher, SphereAndTorusKeepTheirGenus)
