@@ -51,6 +51,19 @@ public:
     vtkIdType Reopened = 0;             ///< times triangles around a stuck front were removed
     vtkIdType DroppedDanglingLines = 0; ///< dangling lines the mesh closed over, given up
     vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
+
+    Counts& operator+=(const Counts& other)
+    {
+      this->Triangles += other.Triangles;
+      this->NewPoints += other.NewPoints;
+      this->ExistingPoints += other.ExistingPoints;
+      this->Retries += other.Retries;
+      this->EarClipped += other.EarClipped;
+      this->Reopened += other.Reopened;
+      this->DroppedDanglingLines += other.DroppedDanglingLines;
+      this->DroppedInnerLines += other.DroppedInnerLines;
+      return *this;
+    }
   };
 
   /// Smallest angle (degrees) of a new triangle on the first try of a side.

@@ -534,11 +534,15 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
     // other points are its patch's or line points (which stay), so each
     // patch moves as it would alone and the result is the same as one pass
     // over all points in order, for any number of threads.
+    const auto moves = [&](vtkIdType v)
+    {
+      return points.Kind[v] == vtkRemeshPointKind::Interior && offsets[v + 1] > offsets[v] &&
+        (!this->Active || (*this->Active)[v]);
+    };
     patchPoints.Offsets.assign(locators.size() + 1, 0);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      if (points.Kind[v] == vtkRemeshPointKind::Interior && offsets[v + 1] > offsets[v] &&
-        (!this->Active || (*this->Active)[v]))
+      if (moves(v))
       {
         ++patchPoints.Offsets[points.Owner[v] + 1];
       }
@@ -551,8 +555,7 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
     std::vector<vtkIdType> next(patchPoints.Offsets.begin(), patchPoints.Offsets.end() - 1);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      if (points.Kind[v] == vtkRemeshPointKind::Interior && offsets[v + 1] > offsets[v] &&
-        (!this->Active || (*this->Active)[v]))
+      if (moves(v))
       {
         patchPoints.Values[next[points.Owner[v]]++] = v;
       }

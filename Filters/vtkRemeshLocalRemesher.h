@@ -55,6 +55,16 @@ public:
     vtkIdType Collapses = 0;
     vtkIdType Swaps = 0;
     vtkIdType Moves = 0; ///< accepted smoothing moves
+
+    Counts& operator+=(const Counts& other)
+    {
+      this->Patches += other.Patches;
+      this->Splits += other.Splits;
+      this->Collapses += other.Collapses;
+      this->Swaps += other.Swaps;
+      this->Moves += other.Moves;
+      return *this;
+    }
   };
 
   /// Rounds of split, collapse, swap and smoothing.

@@ -338,31 +338,35 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     advanced.Message + "; meshing it from its host faces failed too: " + kept.Message };
 }
 
-// The edges of the triangles from `first` on that join two boundary points
-// (line points, corners) and are no line edge: inner edges of that patch.
-void TakeInnerEdges(const vtkRemeshMeshPoints& points,
-  const vtkRemeshEdgeSet& lineEdges,
-  const std::vector<vtkIdType>& triangles,
+// Calls `visit` with the key of every edge of the triangles from `first` on
+// that joins two line points or corners (the ids below `linePointCount`)
+// and is no line edge: the chords of a patch, which no other patch may take
+// (vtkRemeshAdvancingFront::TakenEdges). Stops at the first `visit` that
+// returns true, and returns whether one did.
+template <typename Visit>
+bool ForChords(const std::vector<vtkIdType>& triangles,
   std::size_t first,
-  vtkRemeshEdgeSet& taken)
+  vtkIdType linePointCount,
+  const vtkRemeshEdgeSet& lineEdges,
+  Visit&& visit)
 {
   for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
       const vtkIdType a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      if (points.Kind[a] == vtkRemeshPointKind::Interior ||
-        points.Kind[b] == vtkRemeshPointKind::Interior)
+      if (a >= linePointCount || b >= linePointCount)
       {
         continue;
       }
       const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(a, b);
-      if (!lineEdges.Contains(key))
+      if (!lineEdges.Contains(key) && visit(key))
       {
-        taken.Insert(key);
+        return true;
       }
     }
   }
+  return false;
 }
 
 // The batches and the merge (see the header).
@@ -376,10 +380,7 @@ struct PatchMeshing
   double MinimumAngle;
   std::vector<long> Euler; ///< per patch, V - E + F on the host
 
-  vtkRemeshAdvancingFront::Counts Front;
-  vtkRemeshLocalRemesher::Counts Local;
-  vtkIdType Retries = 0;
-  bool Aborted = false;
+  vtkRemeshPatchMeshing::Result Out; ///< counts added up in patch order
 
   /// What one patch made on its own: its new points, numbered from the line
   /// points on, and its triangles.
@@ -394,9 +395,7 @@ struct PatchMeshing
     vtkIdType Retries = 0;
   };
 
-  /// `points` holds the line points; the patches' points and triangles are
-  /// appended. `progress` gets the fraction done and returns true to abort;
-  /// `warn` gets a patch's warning, in patch order.
+  /// See vtkRemeshPatchMeshing::Execute.
   vtkRemeshStatus Execute(const std::vector<vtkRemeshHostLocator*>& locators,
     vtkRemeshMeshPoints& points,
     std::vector<vtkIdType>& triangles,
@@ -415,13 +414,9 @@ struct PatchMeshing
       }
     }
     // Per thread: the line points to mesh a patch on.
-    struct Workspace
-    {
-      bool Ready = false;
-      vtkRemeshMeshPoints Points;
-    };
-    vtkSMPThreadLocal<Workspace> workspaces;
+    vtkSMPThreadLocal<vtkRemeshMeshPoints> workspaces;
     const vtkIdType n = this->Patches.NumberOfPatches;
+    const bool alone = n == 1; // nothing to do side by side
     // Batches of a few patches per thread; the calling thread reports
     // progress after each patch it meshes, and every thread stops taking
     // patches once that asked to abort.
@@ -453,7 +448,6 @@ struct PatchMeshing
     for (vtkIdType begin = 0; begin < n && !stop; begin += batch)
     {
       const vtkIdType end = std::min(n, begin + batch);
-      const bool alone = n == 1; // nothing to do side by side
       meshes.assign(static_cast<std::size_t>(end - begin), Mesh());
       if (!alone)
       {
@@ -462,21 +456,20 @@ struct PatchMeshing
           1,
           [&](vtkIdType first, vtkIdType last)
           {
-            Workspace& workspace = workspaces.Local();
-            if (!workspace.Ready)
+            vtkRemeshMeshPoints& workspace = workspaces.Local();
+            if (workspace.GetNumberOfPoints() < linePointCount)
             {
-              workspace.Points = linePoints;
-              workspace.Ready = true;
+              workspace = linePoints; // this thread's first patch
             }
             for (vtkIdType patch = first; patch < last && !stop; ++patch)
             {
               Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
-              workspace.Points.Truncate(linePointCount);
+              workspace.Truncate(linePointCount);
               mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
                 this->Patches, this->LinePoints, this->Size, this->Euler[patch],
-                this->MinimumAngle, workspace.Points, mesh.Triangles, mesh.Front, mesh.Local,
+                this->MinimumAngle, workspace, mesh.Triangles, mesh.Front, mesh.Local,
                 mesh.Retries, none, mesh.Warning, within);
-              mesh.Points = Slice(workspace.Points, linePointCount);
+              mesh.Points = Slice(workspace, linePointCount);
               meshed(1);
             }
           });
@@ -493,8 +486,9 @@ struct PatchMeshing
         // there): the one patch of a surface, a patch that failed on its own
         // (it may not, seeing what the patches before it took) or took an
         // edge that one of them took.
-        const bool here =
-          alone || !mesh.Result.Ok || TakesAny(mesh.Triangles, linePointCount, lineEdges, taken);
+        const bool here = alone || !mesh.Result.Ok ||
+          ForChords(mesh.Triangles, 0, linePointCount, lineEdges,
+            [&](std::uint64_t chord) { return taken.Contains(chord); });
         if (here)
         {
           mesh = Mesh();
@@ -503,8 +497,8 @@ struct PatchMeshing
             mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, mesh.Warning, within);
           if (stop)
           {
-            this->Aborted = true;
-            return {};
+            this->Out.Aborted = true;
+            return { false, "" };
           }
         }
         this->Add(mesh);
@@ -529,7 +523,12 @@ struct PatchMeshing
           Merge(mesh, linePointCount, points, triangles);
         }
         trianglePatch.resize(triangles.size() / 3, patch);
-        TakeInnerEdges(points, lineEdges, triangles, first, taken);
+        ForChords(triangles, first, linePointCount, lineEdges,
+          [&](std::uint64_t chord)
+          {
+            taken.Insert(chord);
+            return false;
+          });
         mesh = Mesh(); // its memory back
       }
       if (alone)
@@ -537,31 +536,16 @@ struct PatchMeshing
         meshed(1);
       }
     }
-    if (stop)
-    {
-      this->Aborted = true;
-      return {};
-    }
-    return { true, "" };
+    this->Out.Aborted = stop;
+    return { !stop, "" };
   }
 
 private:
   void Add(const Mesh& mesh)
   {
-    this->Front.Triangles += mesh.Front.Triangles;
-    this->Front.NewPoints += mesh.Front.NewPoints;
-    this->Front.ExistingPoints += mesh.Front.ExistingPoints;
-    this->Front.Retries += mesh.Front.Retries;
-    this->Front.EarClipped += mesh.Front.EarClipped;
-    this->Front.Reopened += mesh.Front.Reopened;
-    this->Front.DroppedDanglingLines += mesh.Front.DroppedDanglingLines;
-    this->Front.DroppedInnerLines += mesh.Front.DroppedInnerLines;
-    this->Local.Patches += mesh.Local.Patches;
-    this->Local.Splits += mesh.Local.Splits;
-    this->Local.Collapses += mesh.Local.Collapses;
-    this->Local.Swaps += mesh.Local.Swaps;
-    this->Local.Moves += mesh.Local.Moves;
-    this->Retries += mesh.Retries;
+    this->Out.Front += mesh.Front;
+    this->Out.Local += mesh.Local;
+    this->Out.Retries += mesh.Retries;
   }
 
   // The points of `points` from `first` on.
@@ -596,31 +580,6 @@ private:
       triangles.push_back(id < linePointCount ? id : id + shift);
     }
   }
-
-  // Whether the triangles take an edge between two line points that is no
-  // line edge and is in `taken`.
-  static bool TakesAny(const std::vector<vtkIdType>& triangles,
-    vtkIdType linePointCount,
-    const vtkRemeshEdgeSet& lineEdges,
-    const vtkRemeshEdgeSet& taken)
-  {
-    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType a = triangles[t + k], b = triangles[t + (k + 1) % 3];
-        if (a < linePointCount && b < linePointCount)
-        {
-          const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(a, b);
-          if (!lineEdges.Contains(key) && taken.Contains(key))
-          {
-            return true;
-          }
-        }
-      }
-    }
-    return false;
-  }
 };
 
 } // namespace
@@ -640,15 +599,9 @@ vtkRemeshPatchMeshing::Result vtkRemeshPatchMeshing::Execute(const vtkRemeshHost
 {
   PatchMeshing meshing{ host, features, patches, linePoints, size, this->MinimumAngle,
     PatchEulerCharacteristics(host, patches) };
-  Result result;
-  result.Status = meshing.Execute(locators, points, triangles, trianglePatch, progress, warn);
-  result.Aborted = meshing.Aborted;
-  if (result.Aborted)
-  {
-    result.Status = { false, "" };
-  }
-  result.Front = meshing.Front;
-  result.Local = meshing.Local;
-  result.Retries = meshing.Retries;
+  const vtkRemeshStatus status =
+    meshing.Execute(locators, points, triangles, trianglePatch, progress, warn);
+  Result result = meshing.Out;
+  result.Status = status;
   return result;
 }

@@ -125,15 +125,10 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
   // cells; with more queries than triangles, shrunk while it has few enough.
   const double maximumCells =
     this->CellsPerTriangle * std::max<vtkIdType>({ used, this->MinimumCells, 1 });
+  const auto cellsAlong = [&](int axis, double size)
+  { return std::max(1.0, std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / size)); };
   const auto numberOfCells = [&](double size)
-  {
-    double cells = 1;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      cells *= std::max(1.0, std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / size));
-    }
-    return cells;
-  };
+  { return cellsAlong(0, size) * cellsAlong(1, size) * cellsAlong(2, size); };
   this->CellSize = std::max(used ? extentSum / used : diagonal, 1e-9 * diagonal);
   if (this->MinimumCells > used)
   {
@@ -149,8 +144,7 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
   for (int axis = 0; axis < 3; ++axis)
   {
     this->Origin[axis] = bounds[2 * axis];
-    this->Dimensions[axis] = std::max<vtkIdType>(1,
-      static_cast<vtkIdType>(std::ceil((bounds[2 * axis + 1] - bounds[2 * axis]) / this->CellSize)));
+    this->Dimensions[axis] = static_cast<vtkIdType>(cellsAlong(axis, this->CellSize));
   }
 
   // Triangle -> cells in three passes: count, offsets, fill.
