@@ -51,6 +51,7 @@ public:
     vtkIdType Reopened = 0;             ///< times triangles around a stuck front were removed
     vtkIdType DroppedDanglingLines = 0; ///< dangling lines the mesh closed over, given up
     vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
+    vtkIdType Intersecting = 0; ///< patch meshes refused because their triangles intersect
 
     Counts& operator+=(const Counts& other)
     {
@@ -62,6 +63,7 @@ public:
       this->Reopened += other.Reopened;
       this->DroppedDanglingLines += other.DroppedDanglingLines;
       this->DroppedInnerLines += other.DroppedInnerLines;
+      this->Intersecting += other.Intersecting;
       return *this;
     }
   };

@@ -6,6 +6,7 @@
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshSelfIntersection.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -14,6 +15,7 @@
 #include <atomic>
 #include <cmath>
 #include <thread>
+#include <unordered_map>
 
 namespace
 {
@@ -152,6 +154,56 @@ std::vector<vtkIdType> IsolatedCorners(const vtkRemeshHostSurface& host,
   return isolated;
 }
 
+// Triangle pairs that intersect among `triangles` from triangle `first` on
+// (vtkRemeshSelfIntersection on a compact copy of their points).
+vtkIdType IntersectingPairs(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  std::size_t first)
+{
+  std::unordered_map<vtkIdType, vtkIdType> compact;
+  std::vector<double> xyz;
+  std::vector<vtkIdType> ids;
+  ids.reserve(triangles.size() - 3 * first);
+  for (std::size_t i = 3 * first; i < triangles.size(); ++i)
+  {
+    const auto found = compact.emplace(triangles[i], static_cast<vtkIdType>(xyz.size() / 3));
+    if (found.second)
+    {
+      const double* x = points.GetPoint(triangles[i]);
+      xyz.insert(xyz.end(), x, x + 3);
+    }
+    ids.push_back(found.first->second);
+  }
+  return vtkRemeshSelfIntersection().Execute(xyz, ids).Pairs;
+}
+
+// Triangle pairs of the patch's host faces that intersect.
+vtkIdType HostIntersectingPairs(const vtkRemeshHostSurface& host,
+  const vtkRemeshPatches& patches,
+  vtkIdType patch)
+{
+  std::unordered_map<vtkIdType, vtkIdType> compact;
+  std::vector<double> xyz;
+  std::vector<vtkIdType> ids;
+  const vtkIdType count = patches.PatchFaces.GetRowSize(patch);
+  const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType vertex = host.Triangles[3 * faces[i] + k];
+      const auto found = compact.emplace(vertex, static_cast<vtkIdType>(xyz.size() / 3));
+      if (found.second)
+      {
+        const double* x = host.GetPoint(vertex);
+        xyz.insert(xyz.end(), x, x + 3);
+      }
+      ids.push_back(found.first->second);
+    }
+  }
+  return vtkRemeshSelfIntersection().Execute(xyz, ids).Pairs;
+}
+
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the
 // host: the advancing front, meshed again
 // with a slightly different interior size and first-try angle when it cannot
@@ -190,6 +242,45 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     points.Truncate(firstPoint);
   };
   std::vector<vtkIdType> stuck; // line points where the front got stuck
+  // A front that closed only by clipping ears off its last holes or by
+  // reopening, or a mesh made from the host faces, may have triangles that
+  // cross: such a mesh is refused like a front that cannot close, unless
+  // the patch's host faces intersect already (the mesh follows them).
+  int hostIntersects = -1; // not known yet
+  // The first such mesh, kept as the last resort.
+  struct
+  {
+    vtkIdType Pairs = 0;
+    vtkRemeshMeshPoints Points;
+    std::vector<vtkIdType> Triangles;
+  } crossed;
+  auto crosses = [&](vtkRemeshStatus& result)
+  {
+    if (!result.Ok)
+    {
+      return;
+    }
+    const vtkIdType pairs = IntersectingPairs(points, triangles, first);
+    if (pairs == 0)
+    {
+      return;
+    }
+    if (hostIntersects < 0)
+    {
+      hostIntersects = HostIntersectingPairs(host, patches, patch) > 0 ? 1 : 0;
+    }
+    if (hostIntersects == 0)
+    {
+      ++frontCounts.Intersecting;
+      if (crossed.Pairs == 0)
+      {
+        crossed.Pairs = pairs;
+        crossed.Points = points;
+        crossed.Triangles = triangles;
+      }
+      result = { false, std::to_string(pairs) + " pair(s) of its triangles intersect" };
+    }
+  };
   auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts,
                    bool rejectTurned = true)
   {
@@ -221,7 +312,12 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
           return stopped;
         };
       }
+      const vtkIdType closings = frontCounts.EarClipped + frontCounts.Reopened;
       result = advancing.Execute(locator, attemptSize, sides, points, triangles, frontCounts);
+      if (frontCounts.EarClipped + frontCounts.Reopened > closings)
+      {
+        crosses(result);
+      }
       if (result.Ok || stopped)
       {
         break;
@@ -229,14 +325,30 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     }
     return result;
   };
+  // When nothing else meshes the patch: the first mesh refused for its
+  // crossing triangles, with a warning, else the failure `message`.
+  auto keepCrossed = [&](const std::string& message)
+  {
+    if (crossed.Pairs == 0)
+    {
+      return vtkRemeshStatus{ false, message };
+    }
+    points = std::move(crossed.Points);
+    triangles = std::move(crossed.Triangles);
+    warning = "no mesh of it without crossing triangles was found (" + message +
+      "); one with " + std::to_string(crossed.Pairs) + " pair(s) of intersecting triangles is kept";
+    return vtkRemeshStatus{};
+  };
   auto local = [&]()
   {
     restart();
     vtkRemeshLocalRemesher remesher;
     remesher.Patch = patch;
     remesher.ExpectedEulerCharacteristic = euler;
-    return remesher.Execute(
+    vtkRemeshStatus result = remesher.Execute(
       locator, host, features, patches, linePoints, size, front, points, triangles, localCounts);
+    crosses(result);
+    return result;
   };
   const std::vector<vtkIdType> isolated =
     IsolatedCorners(host, features, patches, linePoints, patch);
@@ -263,10 +375,9 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
         std::to_string(isolated.size()) + " such corner(s) were put into its triangles";
     }
     return advanced.Ok ? advanced
-                       : vtkRemeshStatus{ false,
-                           "meshing it from its host faces to keep a corner on none of its "
-                           "lines failed (" +
-                             kept.Message + "), and so did the front: " + advanced.Message };
+                       : keepCrossed("meshing it from its host faces to keep a corner on none "
+                                     "of its lines failed (" +
+                           kept.Message + "), and so did the front: " + advanced.Message);
   }
   const vtkRemeshStatus advanced = advance(front, 4);
   if (advanced.Ok || stopped)
@@ -334,8 +445,8 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       "); the front's mesh with triangles turned over is kept";
     return turned;
   }
-  return { false,
-    advanced.Message + "; meshing it from its host faces failed too: " + kept.Message };
+  return keepCrossed(
+    advanced.Message + "; meshing it from its host faces failed too: " + kept.Message);
 }
 
 // Calls `visit` with the key of every edge of the triangles from `first` on

@@ -620,6 +620,7 @@ int main(int argc, char* argv[])
       report.Set("features", "pruned_dangling_lines", count("PrunedDanglingLines"));
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "dropped_inner_lines", count("DroppedInnerLines"));
+      report.Set("mesh", "intersecting_patch_meshes", count("IntersectingPatchMeshes"));
       report.Set("mesh", "improvement_swaps", count("ImprovementSwaps"));
       report.Set("mesh", "improvement_moves", count("ImprovementMoves"));
       report.Set("mesh", "improvement_collapses", count("ImprovementCollapses"));

@@ -6,7 +6,7 @@
     /usr/bin/python3 bench/remesh_sweep.py [--data DIR] [--defects]
         [--max-bytes N] [--only REGEX] [--relative R1,R2,...] [--timeout S]
         [--tool PATH] [--out-dir DIR] [--no-snapshot] [--threads N] [--json FILE]
-        [--recovery MODE1,MODE2,...]
+        [--recovery MODE1,MODE2,...] [--tool-option OPTION ...]
 
 A measurement, not a test: it always exits 0 (2 on wrong arguments).
 
@@ -25,7 +25,8 @@ then once per relative edge length R of ``--relative`` (default 0.01,0.02)::
 
 and, per mode M of ``--recovery`` (default none; e.g. none,quadratic,cubic),
 with ``--recovery M`` added (a none run is added first as the baseline when
-the list lacks it).
+the list lacks it). Each ``--tool-option`` is passed on to every remesh run
+(not to the reference run), in the order given.
 
 One process at a time; each is killed after ``--timeout`` seconds.  Outputs
 go to ``--out-dir`` (default /tmp/dsr-sweep).  Unless ``--no-snapshot``,
@@ -774,7 +775,7 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     output, report_path = stem + ".vtp", stem + ".json"
     remove_stale(output, report_path)
     command = [args.run_tool, os.path.join(args.data, relative), output, "--relative-edge-length",
-               "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra
+               "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra + args.tool_option
     if mode != "none":
         command += ["--recovery", mode]
     status, message, wall, peak = run_tool(command, args.timeout, args.env)
@@ -871,6 +872,9 @@ def main(argv=None):
     parser.add_argument("--json", default=None, help="also write all rows and the summary to this JSON file")
     parser.add_argument("--no-fidelity", action="store_true",
                         help="skip the two-sided distance and the feature recall / precision")
+    parser.add_argument("--tool-option", action="append", default=[], metavar="OPTION",
+                        help="pass OPTION on to every remesh run (repeat it; e.g. "
+                             "--tool-option=--dangling-line-length --tool-option=0)")
     parser.add_argument("--recovery", type=parse_recovery, default=["none"],
                         help="comma-separated --recovery modes to run (default: none; none is always run)")
     args = parser.parse_args(argv)

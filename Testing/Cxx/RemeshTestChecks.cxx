@@ -59,6 +59,7 @@ void MessageCounter::Execute(vtkObject*, unsigned long event, void* data)
     ++this->Warnings;
   }
   this->Last = data ? static_cast<const char*>(data) : "";
+  this->All += this->Last + "\n";
   if (this->First.empty())
   {
     this->First = this->Last;
@@ -88,6 +89,7 @@ Run Update(vtkAlgorithm* filter)
   result.Mesh->DeepCopy(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0)));
   result.Errors = messages->Errors;
   result.Message = messages->First;
+  result.Messages = messages->All;
   return result;
 }
 

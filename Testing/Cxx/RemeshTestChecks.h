@@ -28,6 +28,7 @@ public:
   int Warnings = 0;
   std::string First; ///< the first message seen
   std::string Last;
+  std::string All; ///< every message, one per line
 };
 
 /// A single value of the output's field data (NumberOfPatches, ...); -1 if absent.
@@ -38,7 +39,8 @@ struct Run
 {
   vtkSmartPointer<vtkPolyData> Mesh;
   int Errors = 0;
-  std::string Message; ///< the first message seen
+  std::string Message;  ///< the first message seen
+  std::string Messages; ///< all of them, one per line
   double Count(const char* name) const { return RemeshTestChecks::Count(this->Mesh, name); }
 };
 

@@ -6,9 +6,13 @@
 #include "RemeshTestChecks.h"
 #include "RemeshTestShapes.h"
 #include "vtkDiscreteSurfaceRemesher.h"
+#include "vtkRemeshSelfIntersection.h"
 #include "vtkSurfaceFeatureRecovery.h"
 
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -18,6 +22,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -216,4 +222,64 @@ TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
   EXPECT_GT(result.Count("EdgesInBand"), 0.97);
   EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
+{
+  // The DTC hull with every dangling ridge kept (DanglingLineLength 0): the
+  // front of its hull patch closes only by clipping ears off holes at the
+  // ridges' free ends, and those triangles crossed others (measured: 6
+  // pairs, no message). A patch mesh made that way (or from the host faces)
+  // is now checked; one whose triangles cross, on host faces that do not,
+  // is meshed another way, and only when no other way closes is it kept,
+  // with a warning that names the patch. The hull's input does not
+  // intersect itself, so no patch of the output may either, but those named.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("marine/DTC_hull_openfoam.stl", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(0.01);
+  remesher->SetDanglingLineLength(0.0);
+  remesher->SetMeasureFidelity(false);
+  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GE(result.Count("IntersectingPatchMeshes"), 1.0); // measured 2
+  std::set<vtkIdType> named;
+  const std::string kept = "intersecting triangles is kept";
+  for (std::size_t at = result.Messages.find(kept); at != std::string::npos;
+       at = result.Messages.find(kept, at + 1))
+  {
+    const std::size_t patch = result.Messages.rfind("Patch ", at);
+    ASSERT_NE(patch, std::string::npos) << result.Messages;
+    named.insert(std::stoll(result.Messages.substr(patch + 6)));
+  }
+  vtkPolyData* mesh = result.Mesh;
+  vtkDataArray* patchIds = mesh->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patchIds, nullptr);
+  std::map<vtkIdType, std::vector<vtkIdType>> patchTriangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    mesh->GetCellPoints(cell, ids);
+    ASSERT_EQ(ids->GetNumberOfIds(), 3);
+    auto& list = patchTriangles[static_cast<vtkIdType>(patchIds->GetTuple1(cell))];
+    list.insert(list.end(), { ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+  }
+  std::vector<double> points(3 * static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    mesh->GetPoint(p, points.data() + 3 * p);
+  }
+  for (const auto& patch : patchTriangles)
+  {
+    if (!named.count(patch.first))
+    {
+      EXPECT_EQ(vtkRemeshSelfIntersection().Execute(points, patch.second).Pairs, 0)
+        << "patch " << patch.first << ", not named in: " << result.Messages;
+    }
+  }
 }
