@@ -44,7 +44,9 @@
  *      the sagitta l d / 8; at a line's inner vertex, the same from the
  *      line's turn and its shorter edge there. An edge's chord error is the
  *      largest sagitta around its two ends (on a line edge, the line's own
- *      where it turns). A tessellation made to a chord tolerance has about
+ *      where it turns; none on a line edge more than StraightRatio times
+ *      longer than the line's edges next to it: a straight side between
+ *      finely divided arcs stays straight). A tessellation made to a chord tolerance has about
  *      the same error everywhere, so a flat face framed by fine fillets,
  *      whose normals all lean towards the fillets, stays flat; on an evenly
  *      refined smooth surface an edge's curve leaves its chord by about
@@ -86,6 +88,9 @@ constexpr double AsymmetryLimit = 2.0;
 // Largest distance of an edge's curve from its chord, in chord errors of its
 // ends (the largest sagitta around each end, or a line's own).
 constexpr double DeviationLimit = 4.0;
+// A line edge this many times longer than the line's edges next to it is
+// taken as straight (see LineEdgeErrors).
+constexpr double StraightRatio = 4.0;
 
 //------------------------------------------------------------------------------
 double Dot(const double a[3], const double b[3])
@@ -392,6 +397,7 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   // On a line, the same from the line's own turn at each inner vertex:
   // l d / 8 with d the angle between its two edges there and l the shorter.
   this->LineDeviations.resize(features.Lines.size());
+  this->LineEdgeErrors.resize(features.Lines.size());
   for (std::size_t l = 0; l < features.Lines.size(); ++l)
   {
     const auto& vertices = features.Lines[l].Vertices;
@@ -399,6 +405,7 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
     auto& deviation = this->LineDeviations[l];
     deviation.assign(n, -1.0); // -1: not known (an open line's ends)
     const bool closed = features.Lines[l].Closed && n > 3;
+
     for (std::size_t i = 0; i < n; ++i)
     {
       const bool inner = i > 0 && i + 1 < n;
@@ -417,6 +424,47 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
       if (Normalize(u) && Normalize(w))
       {
         deviation[i] = shorter * std::acos(std::min(1.0, std::max(-1.0, Dot(u, w)))) / 8.0;
+      }
+    }
+    // Per edge: the larger of its ends' (-1 if neither is known), or 0 for
+    // an edge more than StraightRatio times longer than the line's edges
+    // next to it: a straight stretch that the tessellation needed no vertex
+    // along, between finely divided arcs (a CAD face's outline: a straight
+    // side between rounded corners). The line's turn at its ends belongs to
+    // the arcs, and the sides' normals there, averaged over the curved faces
+    // round the arc, would bend it (on t13 a 48-long straight ridge bulged
+    // by 0.24, 0.18 h at d/100). A line of one edge keeps the chord error
+    // of the surface round it: held straight, the one-edge ridges of the
+    // footbones scan lost more than half their angle on 14 of its 3110
+    // line edges at d/100.
+    auto& errors = this->LineEdgeErrors[l];
+    errors.assign(n > 0 ? n - 1 : 0, -1.0);
+    auto length = [&](std::size_t i, std::size_t j)
+    {
+      const double* a = host.GetPoint(vertices[i]);
+      const double* b = host.GetPoint(vertices[j]);
+      return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+        (b[2] - a[2]) * (b[2] - a[2]));
+    };
+    const bool loop = features.Lines[l].Closed && n > 2 && vertices.front() == vertices.back();
+    for (std::size_t e = 0; e + 1 < n; ++e)
+    {
+      errors[e] = std::max(deviation[e], deviation[e + 1]);
+      const double mine = length(e, e + 1);
+      bool straight = mine > 0.0 && (n > 2 || loop);
+      if (e > 0 || loop)
+      {
+        const std::size_t before = e > 0 ? e - 1 : n - 2;
+        straight = straight && StraightRatio * length(before, before + 1) < mine;
+      }
+      if (e + 2 < n || loop)
+      {
+        const std::size_t after = e + 2 < n ? e + 1 : 0;
+        straight = straight && StraightRatio * length(after, after + 1) < mine;
+      }
+      if (straight)
+      {
+        errors[e] = 0.0;
       }
     }
   }
@@ -510,9 +558,8 @@ void vtkRemeshSurfaceRecovery::Surface::Tangent(vtkIdType face,
   const vtkIdType line = this->Features.EdgeLine.empty() ? -1 : this->Features.EdgeLine[edge];
   if (line >= 0 && this->EdgeIndex[edge] >= 0)
   {
-    const auto& along = this->LineDeviations[line];
-    const std::size_t index = static_cast<std::size_t>(this->EdgeIndex[edge]);
-    const double known = std::max(along[index], along[index + 1]);
+    const double known =
+      this->LineEdgeErrors[line][static_cast<std::size_t>(this->EdgeIndex[edge])];
     if (known >= 0.0)
     {
       chordError = known;

@@ -139,6 +139,7 @@ public:
     std::vector<vtkIdType> EdgeIndex;              ///< per host edge: its index in its line, or -1
     std::vector<double> EdgeDeviation;             ///< per host edge: the chord error along it
     std::vector<std::vector<double>> LineDeviations; ///< per line: chord error per line vertex
+    std::vector<std::vector<double>> LineEdgeErrors; ///< per line: chord error per line edge
   };
 };
 

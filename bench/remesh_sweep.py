@@ -97,7 +97,10 @@ ridge s/k   recovery rows: of the output edges that are ridges in the none
             The recovery moves a ridge off the input's chords onto its
             recovered curve, so the recall against the input's sharp edges
             can drop where the input's chords sag more than 0.1 h; s and k
-            measure on the same edges.
+            measure on the same edges. The summary gives them again over
+            the ridges between two patches only (on the remesher's lines):
+            a ridge inside a patch is an output edge across a faceted
+            fillet, which the recovery is meant to smooth.
 moved/undone  the report's recovery.moved_points / undone_points.
 tri/s       output triangles / (timings_s.prepare + features + lines + mesh + improvement
             + assembly): the filter's throughput, without reading/writing.
@@ -557,11 +560,25 @@ def unit_rows(vectors):
         return vectors / np.linalg.norm(vectors, axis=1)[:, None]
 
 
-def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE):
+def ridge_sharpness(triangles, before, after, angle=FEATURE_ANGLE, patch=None):
     """Of the edges that are ridges before (faces meet at more than `angle`
     degrees, edges of exactly two faces), the fraction still ridges after
-    and the fraction whose angle kept at least half its size; and their count."""
+    and the fraction whose angle kept at least half its size; and their count.
+    With `patch` (a patch id per triangle), the same again over the ridges
+    between two patches only (keys line_...): edges on the remesher's lines."""
     a, b = edge_face_pairs(triangles)
+    result = {}
+    if patch is not None:
+        between = patch[a] != patch[b]
+        if between.any():
+            sub = _ridge_figures(a[between], b[between], before, after, angle)
+            result.update({"line_" + key: value for key, value in sub.items()})
+    result.update(_ridge_figures(a, b, before, after, angle))
+    return result
+
+
+def _ridge_figures(a, b, before, after, angle):
+    """ridge_sharpness over the edges of face pairs (a, b)."""
 
     def angles(normals):
         unit = unit_rows(normals)
@@ -660,7 +677,9 @@ def validate(output_path, ref, h, checker=None, baseline=None):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
         result["flips"] = int((dots <= 0.0).sum())
         checks["flipped"] = result["flips"] == 0
-        result.update(ridge_sharpness(triangles, baseline[1], result["normals"]))
+        patch = surface.GetCellData().GetArray("PatchId")
+        result.update(ridge_sharpness(triangles, baseline[1], result["normals"],
+                                      patch=vtk_to_numpy(patch) if patch is not None else None))
     else:
         checks["flipped"] = None
 
@@ -975,6 +994,15 @@ def main(argv=None):
                       mode, ridges, sum(r["ridges"] * r["ridges_sharp"] for r in with_ridges) / ridges,
                       sum(r["ridges"] * r["ridges_kept"] for r in with_ridges) / ridges,
                       min(r["ridges_sharp"] for r in with_ridges), min(r["ridges_kept"] for r in with_ridges)))
+        with_lines = [r for r in compared if r.get("line_ridges")]
+        if with_lines:
+            ridges = sum(r["line_ridges"] for r in with_lines)
+            print("recovery %s: of them between two patches (on lines) %d, still ridges %.4f, kept half "
+                  "their angle %.4f (worst run %.3f / %.3f)" % (
+                      mode, ridges, sum(r["line_ridges"] * r["line_ridges_sharp"] for r in with_lines) / ridges,
+                      sum(r["line_ridges"] * r["line_ridges_kept"] for r in with_lines) / ridges,
+                      min(r["line_ridges_sharp"] for r in with_lines),
+                      min(r["line_ridges_kept"] for r in with_lines)))
     print("median mean quality (valid runs): %s" % fmt(summary["median_mean_quality_valid"], "%.4f"))
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
     print("seconds over the ok runs: meshing (%s) %.2f, fidelity measurement %.2f"

@@ -249,6 +249,44 @@ vtkSmartPointer<vtkPolyData> TeardropPrism()
   return Make(coordinates, faces);
 }
 
+vtkSmartPointer<vtkPolyData> RoundedSlab()
+{
+  // The outline, counter-clockwise seen from +z: the right half circle from
+  // (4, -1) to (4, 1), then the left one from (-4, 1) to (-4, -1); the
+  // straight sides y = 1 and y = -1 are one edge each.
+  const int half = 12;
+  std::vector<std::array<double, 2>> outline;
+  for (int side = 0; side < 2; ++side)
+  {
+    for (int k = 0; k <= half; ++k)
+    {
+      const double phi = vtkMath::Pi() * (side - 0.5 + static_cast<double>(k) / half);
+      outline.push_back({ { (side == 0 ? 4.0 : -4.0) + std::cos(phi), std::sin(phi) } });
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(outline.size());
+  std::vector<double> coordinates;
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    for (const auto& xy : outline)
+    {
+      coordinates.insert(coordinates.end(), { xy[0], xy[1], 1.0 * layer });
+    }
+  }
+  coordinates.insert(coordinates.end(), { 0.0, 0.0, 0.0, 0.0, 0.0, 1.0 });
+  const vtkIdType bottom = 2 * n, top = 2 * n + 1;
+  std::vector<std::vector<vtkIdType>> faces;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const vtkIdType a = k, b = (k + 1) % n;
+    faces.push_back({ a, b, b + n });      // the wall, outward
+    faces.push_back({ a, b + n, a + n });
+    faces.push_back({ top, a + n, b + n }); // the caps: fans from their centres
+    faces.push_back({ bottom, b, a });
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> Fold(double angle)
 {
   const double a = (180.0 - angle) * M_PI / 180.0;

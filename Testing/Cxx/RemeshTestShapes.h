@@ -46,6 +46,12 @@ vtkSmartPointer<vtkPolyData> PlateBetweenFillets();
 /// each; a 39 degree wedge). One patch: the sharp edge is an internal line
 /// from one boundary loop to the other, as a wing's trailing edge.
 vtkSmartPointer<vtkPolyData> TeardropPrism();
+/// Closed slab z in [0, 1] over a stadium: two half circles of radius 1
+/// about (4, 0) and (-4, 0) (12 facets each) joined by the straight sides
+/// y = 1 and y = -1, each a single edge; the caps are fans from their
+/// centres. The outlines of the caps are ridges: lines with a straight
+/// edge 8 long between arcs of 0.26 long edges, as a CAD face's outline.
+vtkSmartPointer<vtkPolyData> RoundedSlab();
 /// Open curved plate z = 2 (x^2 + y^2) + 0.6 |x| w(y) over [-1, 1]^2 (a
 /// 40 x 40 grid, split into triangles): a crease along x = 0 whose sides
 /// meet at 62 degrees for |y| < 0.5 and that fades out by |y| = 0.8, so

@@ -620,3 +620,52 @@ TEST(RemeshSurfaceRecovery, InternalRidgeStaysACrease)
     EXPECT_GT(kept, facets) << "mode " << mode;
   }
 }
+
+TEST(RemeshSurfaceRecovery, StraightRidgeBetweenArcsStaysStraight)
+{
+  // The slab's cap outlines are lines: each straight side is one edge 8
+  // long between arcs of short edges. At its ends the sides' normals,
+  // averaged over the wall's arc facets, lean towards the arcs, and the
+  // line's curve bowed out by 0.017 (0.07 h) there; the straight edge is now
+  // taken as straight. The arcs still come closer to their circles.
+  auto slab = RemeshTestShapes::RoundedSlab();
+  const auto none = Remesh(slab, 0.25, vtkDiscreteSurfaceRemesher::RECOVERY_NONE);
+  ASSERT_EQ(none.Errors, 0) << none.Message;
+  for (int mode :
+    { vtkDiscreteSurfaceRemesher::RECOVERY_QUADRATIC, vtkDiscreteSurfaceRemesher::RECOVERY_CUBIC })
+  {
+    const auto result = Remesh(slab, 0.25, mode);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    ASSERT_EQ(none.Mesh->GetNumberOfPoints(), result.Mesh->GetNumberOfPoints());
+    double straight = 0.0, arc = 0.0, arcNone = 0.0;
+    vtkIdType onSides = 0, onArcs = 0;
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const double* y = none.Mesh->GetPoint(p);
+      const double* x = result.Mesh->GetPoint(p);
+      const bool rim = std::abs(y[2]) < 1e-9 || std::abs(y[2] - 1.0) < 1e-9;
+      if (rim && std::abs(y[0]) < 4.0 && std::abs(std::abs(y[1]) - 1.0) < 1e-9)
+      {
+        ++onSides;
+        straight = std::max(straight, std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]));
+      }
+      else if (rim && std::abs(y[0]) > 4.3)
+      {
+        // On an arc's ridge (on its chords: within their sagitta, 0.0086,
+        // of the circle): the distance to its circle, before and after.
+        const double centre = y[0] > 0.0 ? 4.0 : -4.0;
+        const double before = std::abs(std::hypot(y[0] - centre, y[1]) - 1.0);
+        if (before > 1e-6 && before < 0.01)
+        {
+          ++onArcs;
+          arcNone = std::max(arcNone, before);
+          arc = std::max(arc, std::abs(std::hypot(x[0] - centre, x[1]) - 1.0));
+        }
+      }
+    }
+    EXPECT_GT(onSides, 60) << "mode " << mode;
+    EXPECT_LT(straight, 1e-9) << "mode " << mode;
+    EXPECT_GT(onArcs, 10) << "mode " << mode;
+    EXPECT_LT(arc, 0.5 * arcNone) << "mode " << mode;
+  }
+}
