@@ -6,7 +6,7 @@
     /usr/bin/python3 bench/remesh_sweep.py [--data DIR] [--defects]
         [--max-bytes N] [--only REGEX] [--relative R1,R2,...] [--timeout S]
         [--tool PATH] [--out-dir DIR] [--no-snapshot] [--threads N] [--json FILE]
-        [--recovery MODE1,MODE2,...] [--tool-option OPTION ...]
+        [--recovery MODE1,MODE2,...] [--tool-option OPTION ...] [--repeat N]
 
 A measurement, not a test: it always exits 0 (2 on wrong arguments).
 
@@ -26,7 +26,11 @@ then once per relative edge length R of ``--relative`` (default 0.01,0.02)::
 and, per mode M of ``--recovery`` (default none; e.g. none,quadratic,cubic),
 with ``--recovery M`` added (a none run is added first as the baseline when
 the list lacks it). Each ``--tool-option`` is passed on to every remesh run
-(not to the reference run), in the order given.
+(not to the reference run), in the order given. With ``--repeat N`` each
+remesh runs N times (the repeats without the fidelity measurement, to a
+scratch file) and its row keeps the timings of the fastest meshing
+(``meshing_runs_s`` lists them all): the speed figures then depend less on
+what else the machine does.
 
 One process at a time; each is killed after ``--timeout`` seconds.  Outputs
 go to ``--out-dir`` (default /tmp/dsr-sweep).  Unless ``--no-snapshot``,
@@ -815,6 +819,26 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     quality = report.get("quality", {})
     timings = report.get("timings_s", {})
     row["triangles"] = report.get("output", {}).get("triangles")
+    if args.repeat > 1:
+        # The same run again (without the fidelity measurement, to a scratch
+        # file): the fastest meshing stages count, the machine's noise less.
+        spent = [sum(timings.get(key, 0.0) for key in SPEED_TIMINGS)]
+        scratch = stem + ".repeat"
+        again = [scratch + ".vtp" if c == output else scratch + ".json" if c == report_path else c
+                 for c in command] + ["--no-fidelity"]
+        for _ in range(args.repeat - 1):
+            if run_tool(again, args.timeout, args.env)[0] != "ok":
+                break
+            other = load_json(scratch + ".json") or {}
+            if other.get("output", {}).get("triangles") != row["triangles"]:
+                row["repeat_problem"] = "a repeated run gave another mesh"
+                break
+            faster = other.get("timings_s", {})
+            spent.append(sum(faster.get(key, 0.0) for key in SPEED_TIMINGS))
+            if spent[-1] < min(spent[:-1]):
+                timings.update({key: faster[key] for key in SPEED_TIMINGS if key in faster})
+        remove_stale(scratch + ".vtp", scratch + ".json")
+        row["meshing_runs_s"] = spent
     for key in ("mean_quality", "minimum_angle", "maximum_angle", "low_quality_fraction", "edges_in_band",
                 "edges_in_local_band",
                 "target_edge_length", "minimum_angle_away_from_corners",
@@ -891,6 +915,8 @@ def main(argv=None):
     parser.add_argument("--json", default=None, help="also write all rows and the summary to this JSON file")
     parser.add_argument("--no-fidelity", action="store_true",
                         help="skip the two-sided distance and the feature recall / precision")
+    parser.add_argument("--repeat", type=int, default=1, metavar="N",
+                        help="run each remesh N times and keep the fastest meshing stages (default 1)")
     parser.add_argument("--tool-option", action="append", default=[], metavar="OPTION",
                         help="pass OPTION on to every remesh run (repeat it; e.g. "
                              "--tool-option=--dangling-line-length --tool-option=0)")
@@ -906,6 +932,8 @@ def main(argv=None):
             parser.error("--only: %s" % error)
     if args.timeout <= 0:
         parser.error("--timeout must be > 0")
+    if args.repeat < 1:
+        parser.error("--repeat must be >= 1")
     args.data = os.path.abspath(args.data)
     args.tool = os.path.abspath(args.tool)
     if not os.access(args.tool, os.X_OK):
