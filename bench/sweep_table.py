@@ -8,7 +8,9 @@
 SWEEP.json is what ``bench/remesh_sweep.py --json SWEEP.json`` writes. One
 row per run: the issue's figures (mean quality, low-quality fraction, smallest
 angle over all triangles and away from corners, edges in the size band, the
-two-sided distance over h, feature recall and precision, intersecting pairs
+two-sided distance over h (vertex-sampled by the sweep: d out/h, d mean/h,
+d in/h; and the report's, sampled over both surfaces' areas: the larger of
+its two means, and of its two maxima), feature recall and precision, intersecting pairs
 of the output and of the prepared input, patches meshed from their host faces
 by the local remesher, output triangles per second) and the result. With ``--timings``, a second
 table gives the stage timings of every successful run (seconds, one thread
@@ -21,6 +23,14 @@ import sys
 
 def fmt(value, spec):
     return "-" if value is None else spec % value
+
+
+def report_distance(row, kind):
+    """The larger of the report's two `kind` (mean or max) distances over h,
+    sampled over the areas of both surfaces (report section distance)."""
+    distance = (row.get("report") or {}).get("distance") or {}
+    values = [distance.get("%s_%s_relative" % (kind, way)) for way in ("out_to_in", "in_to_out")]
+    return None if None in values else max(values)
 
 
 def main(argv=None):
@@ -41,6 +51,8 @@ def main(argv=None):
         ("d out/h", lambda r: fmt(r.get("dmax_h"), "%.2g")),
         ("d mean/h", lambda r: fmt(r.get("dmean_h"), "%.2g")),
         ("d in/h", lambda r: fmt(r.get("dback_max_h"), "%.2f")),
+        ("mean 2-sided/h", lambda r: fmt(report_distance(r, "mean"), "%.4f")),
+        ("Hausdorff/h", lambda r: fmt(report_distance(r, "max"), "%.3f")),
         ("recall", lambda r: fmt(r.get("feature_recall"), "%.3f")),
         ("precision", lambda r: fmt(r.get("feature_precision"), "%.3f")),
         ("x", lambda r: fmt(r.get("intersecting_pairs"), "%d")),
