@@ -106,6 +106,8 @@ ridge s/k   recovery rows: of the output edges that are ridges in the none
             a ridge inside a patch is an output edge across a faceted
             fillet, which the recovery is meant to smooth.
 moved/undone  the report's recovery.moved_points / undone_points.
+corners     recovery rows (summary): the largest move, over h, of the points
+            in three patches or more (where lines meet) from the none run.
 tri/s       output triangles / (timings_s.prepare + features + lines + mesh + improvement
             + assembly): the filter's throughput, without reading/writing.
 valid       "yes" when every check below holds, else the name of the first
@@ -599,6 +601,17 @@ def _ridge_figures(a, b, before, after, angle):
             "ridges_kept": float((now >= 0.5 * was).mean())}
 
 
+def corner_moves(triangles, patch, before, after):
+    """(count, largest move) of the points in three patches or more (the
+    corners where lines meet), from `before` to `after`; None if there are
+    none."""
+    used = np.unique(np.stack([triangles.ravel(), np.repeat(patch, 3)], axis=1), axis=0)
+    corners = np.nonzero(np.bincount(used[:, 0], minlength=len(before)) >= 3)[0]
+    if len(corners) == 0 or len(before) != len(after):
+        return None
+    return int(len(corners)), float(np.abs(after[corners] - before[corners]).max())
+
+
 def folds(triangles, normals, surface, ref):
     """Edges of two faces whose normals differ by more than FOLD_ANGLE degrees
     where one of the two faces points against the prepared input under its
@@ -629,7 +642,7 @@ def validate(output_path, ref, h, checker=None, baseline=None):
     """Check the output against the reference; return a dict of results.
 
     checker: None, or (path, timeout, env, threads) of dsr-check-intersections;
-    baseline: for a recovery row, the none output's (triangles, normals).
+    baseline: for a recovery row, the none output's (triangles, normals, points).
     """
     surface = read_vtp(output_path)
     info = topology(surface)
@@ -676,6 +689,7 @@ def validate(output_path, ref, h, checker=None, baseline=None):
             checks["intersect"] = pairs == 0
     result["normals"] = triangle_normals(surface, triangles)
     result["triangle_ids"] = triangles
+    result["xyz"] = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
     result["folds"] = folds(triangles, result["normals"], surface, ref)
     if baseline is not None and np.array_equal(baseline[0], triangles):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
@@ -684,6 +698,10 @@ def validate(output_path, ref, h, checker=None, baseline=None):
         patch = surface.GetCellData().GetArray("PatchId")
         result.update(ridge_sharpness(triangles, baseline[1], result["normals"],
                                       patch=vtk_to_numpy(patch) if patch is not None else None))
+        if patch is not None and h:
+            moved = corner_moves(triangles, vtk_to_numpy(patch), baseline[2], result["xyz"])
+            if moved is not None:
+                result["corners"], result["corners_moved_h"] = moved[0], moved[1] / h
     else:
         checks["flipped"] = None
 
@@ -976,9 +994,10 @@ def main(argv=None):
             for mode in args.recovery:
                 row = remesh(args, relative, relative_length, ref, ref_problem, mode, baseline)
                 if mode == "none" and row.get("triangle_ids") is not None:
-                    baseline = (row["triangle_ids"], row["normals"])
+                    baseline = (row["triangle_ids"], row["normals"], row["xyz"])
                 row.pop("triangle_ids", None)
                 row.pop("normals", None)
+                row.pop("xyz", None)
                 rows.append(row)
                 print_row(relative, name_width,
                           [get(row).rjust(w) for _, w, get in COLUMNS] + [status_text(row)])
@@ -1022,6 +1041,11 @@ def main(argv=None):
                       mode, ridges, sum(r["ridges"] * r["ridges_sharp"] for r in with_ridges) / ridges,
                       sum(r["ridges"] * r["ridges_kept"] for r in with_ridges) / ridges,
                       min(r["ridges_sharp"] for r in with_ridges), min(r["ridges_kept"] for r in with_ridges)))
+        with_corners = [r for r in compared if r.get("corners")]
+        if with_corners:
+            print("recovery %s: points in three patches or more (corners) %d over %d runs, largest move "
+                  "%.3g h" % (mode, sum(r["corners"] for r in with_corners), len(with_corners),
+                              max(r["corners_moved_h"] for r in with_corners)))
         with_lines = [r for r in compared if r.get("line_ridges")]
         if with_lines:
             ridges = sum(r["line_ridges"] for r in with_lines)
