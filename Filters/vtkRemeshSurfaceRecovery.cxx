@@ -46,11 +46,11 @@
  *      largest sagitta around its two ends (on a line edge, the line's own
  *      where it turns; none on a line edge more than StraightRatio times
  *      longer than the line's edges next to it: a straight side between
- *      finely divided arcs stays straight). A tessellation made to a chord tolerance has about
- *      the same error everywhere, so a flat face framed by fine fillets,
- *      whose normals all lean towards the fillets, stays flat; on an evenly
- *      refined smooth surface an edge's curve leaves its chord by about
- *      2 e, inside the limit;
+ *      finely divided arcs stays straight). A tessellation made to a chord
+ *      tolerance has about the same error everywhere, so a flat face framed
+ *      by fine fillets, whose normals all lean towards the fillets, stays
+ *      flat; on an evenly refined smooth surface an edge's curve leaves its
+ *      chord by about 2 e, inside the limit;
  *   4. evaluation: Quadratic = the 6-node triangle on the corners and the
  *      three mid-side points (eq. 11); Cubic = the PN triangle (A. Vlachos et
  *      al., "Curved PN triangles", I3D 2001): edge control points x_i + T_ij / 3,
@@ -396,16 +396,14 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   }
   // On a line, the same from the line's own turn at each inner vertex:
   // l d / 8 with d the angle between its two edges there and l the shorter.
-  this->LineDeviations.resize(features.Lines.size());
   this->LineEdgeErrors.resize(features.Lines.size());
+  std::vector<double> deviation;
   for (std::size_t l = 0; l < features.Lines.size(); ++l)
   {
     const auto& vertices = features.Lines[l].Vertices;
     const std::size_t n = vertices.size();
-    auto& deviation = this->LineDeviations[l];
-    deviation.assign(n, -1.0); // -1: not known (an open line's ends)
+    deviation.assign(n, -1.0); // per vertex; -1: not known (an open line's ends)
     const bool closed = features.Lines[l].Closed && n > 3;
-
     for (std::size_t i = 0; i < n; ++i)
     {
       const bool inner = i > 0 && i + 1 < n;
@@ -443,8 +441,8 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
     {
       const double* a = host.GetPoint(vertices[i]);
       const double* b = host.GetPoint(vertices[j]);
-      return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-        (b[2] - a[2]) * (b[2] - a[2]));
+      const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      return std::sqrt(Dot(d, d));
     };
     const bool loop = features.Lines[l].Closed && n > 2 && vertices.front() == vertices.back();
     for (std::size_t e = 0; e + 1 < n; ++e)

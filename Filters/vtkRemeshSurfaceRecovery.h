@@ -138,7 +138,6 @@ public:
     std::vector<std::vector<double>> LineTangents; ///< per line: 3 per line vertex
     std::vector<vtkIdType> EdgeIndex;              ///< per host edge: its index in its line, or -1
     std::vector<double> EdgeDeviation;             ///< per host edge: the chord error along it
-    std::vector<std::vector<double>> LineDeviations; ///< per line: chord error per line vertex
     std::vector<std::vector<double>> LineEdgeErrors; ///< per line: chord error per line edge
   };
 };
