@@ -651,10 +651,17 @@ class Suite:
             raise Failure("remeshing failed: " + result.describe())
         data = require_valid_output(output)
         with open(report) as handle:
-            quality = json.load(handle).get("quality", {})
+            document = json.load(handle)
+        quality = document.get("quality", {})
         for key in ("mean_quality", "minimum_angle", "maximum_angle", "edges_in_band"):
             if key not in quality:
                 raise Failure("report has no quality.%s" % key)
+        mesh = document.get("mesh", {})
+        for key in ("retries", "ear_clipped", "local_remeshed_patches", "intersecting_patch_meshes"):
+            if key not in mesh:
+                raise Failure("report has no mesh.%s" % key)
+        if mesh["intersecting_patch_meshes"] != 0:
+            raise Failure("a cube's patch mesh was refused for crossing triangles")
         if quality["mean_quality"] < 0.9:
             raise Failure("mean quality %.3f < 0.9 on a cube" % quality["mean_quality"])
         return "%d triangles, mean quality %.3f" % (triangle_count(data), quality["mean_quality"])
