@@ -174,7 +174,9 @@ vtkIdType IntersectingPairs(const vtkRemeshMeshPoints& points,
     }
     ids.push_back(found.first->second);
   }
-  return vtkRemeshSelfIntersection().Execute(xyz, ids).Pairs;
+  vtkRemeshSelfIntersection check;
+  check.Serial = true; // patches are meshed side by side
+  return check.Execute(xyz, ids).Pairs;
 }
 
 // Triangle pairs of the patch's host faces that intersect.
@@ -201,7 +203,9 @@ vtkIdType HostIntersectingPairs(const vtkRemeshHostSurface& host,
       ids.push_back(found.first->second);
     }
   }
-  return vtkRemeshSelfIntersection().Execute(xyz, ids).Pairs;
+  vtkRemeshSelfIntersection check;
+  check.Serial = true;
+  return check.Execute(xyz, ids).Pairs;
 }
 
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the

@@ -91,7 +91,6 @@ double Length(const Point& a)
   return std::sqrt(Dot(a, a));
 }
 
-
 /// -1, 0 or 1: the sign of a distance, 0 within the tolerance.
 int Side(double distance, double tolerance)
 {
@@ -215,8 +214,6 @@ bool SegmentMeetsFace(const Point& p,
   }
   return plane.InTriangle(crossing, face.P);
 }
-
-
 
 bool IsDegenerate(const Surface& surface, const Triangle& t)
 {
@@ -359,7 +356,8 @@ bool PairIntersects(const Face& a, const Triangle& s, const Face& b, const Trian
 
 //------------------------------------------------------------------------------
 vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
-  const std::vector<double>& points, const std::vector<vtkIdType>& triangles) const
+  const std::vector<double>& points,
+  const std::vector<vtkIdType>& triangles) const
 {
   Surface surface;
   surface.Points.resize(points.size() / 3);
@@ -375,9 +373,19 @@ vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
   Result result;
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(surface.Triangles.size());
   result.Triangles = numberOfTriangles;
+  auto forTriangles = [&](auto&& pass)
+  {
+    if (this->Serial)
+    {
+      pass(0, numberOfTriangles);
+    }
+    else
+    {
+      vtkSMPTools::For(0, numberOfTriangles, pass);
+    }
+  };
   std::vector<char> degenerate(numberOfTriangles);
-  vtkSMPTools::For(0,
-    numberOfTriangles,
+  forTriangles(
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)
@@ -404,6 +412,7 @@ vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
   }
   const double slack = 1e-9 * size;
   vtkRemeshTriangleGrid grid;
+  grid.Serial = this->Serial;
   grid.Build(points, triangles, degenerate, slack);
   const std::vector<Box>& boxes = grid.Boxes;
   result.GridCells = static_cast<vtkIdType>(grid.CellOffsets.size()) - 1;
@@ -415,59 +424,72 @@ vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
     std::vector<std::pair<vtkIdType, vtkIdType>> Examples;
     std::vector<vtkIdType> Candidates;
   };
-  vtkSMPThreadLocal<Found> found;
-  vtkSMPTools::For(0,
-    numberOfTriangles,
-    [&](vtkIdType begin, vtkIdType end)
+  auto scan = [&](Found& local, vtkIdType begin, vtkIdType end)
+  {
+    for (vtkIdType s = begin; s < end; ++s)
     {
-      Found& local = found.Local();
-      for (vtkIdType s = begin; s < end; ++s)
+      local.Candidates.clear();
+      for (vtkIdType k = grid.TriangleCellOffsets[s]; k < grid.TriangleCellOffsets[s + 1]; ++k)
       {
-        local.Candidates.clear();
-        for (vtkIdType k = grid.TriangleCellOffsets[s]; k < grid.TriangleCellOffsets[s + 1]; ++k)
+        const vtkIdType cell = grid.TriangleCells[k];
+        const auto first = grid.CellTriangles.begin() + grid.CellOffsets[cell];
+        const auto last = grid.CellTriangles.begin() + grid.CellOffsets[cell + 1];
+        local.Candidates.insert(local.Candidates.end(), std::upper_bound(first, last, s), last);
+      }
+      std::sort(local.Candidates.begin(), local.Candidates.end());
+      local.Candidates.erase(
+        std::unique(local.Candidates.begin(), local.Candidates.end()), local.Candidates.end());
+      if (local.Candidates.empty())
+      {
+        continue;
+      }
+      const Face faceOfS = FaceOf(surface, surface.Triangles[s]);
+      for (vtkIdType t : local.Candidates)
+      {
+        if (BoxesOverlap(boxes[s], boxes[t]) && PairIntersects(faceOfS,
+                                                  surface.Triangles[s],
+                                                  FaceOf(surface, surface.Triangles[t]),
+                                                  surface.Triangles[t]))
         {
-          const vtkIdType cell = grid.TriangleCells[k];
-          const auto first = grid.CellTriangles.begin() + grid.CellOffsets[cell];
-          const auto last = grid.CellTriangles.begin() + grid.CellOffsets[cell + 1];
-          local.Candidates.insert(local.Candidates.end(), std::upper_bound(first, last, s), last);
-        }
-        std::sort(local.Candidates.begin(), local.Candidates.end());
-        local.Candidates.erase(
-          std::unique(local.Candidates.begin(), local.Candidates.end()), local.Candidates.end());
-        if (local.Candidates.empty())
-        {
-          continue;
-        }
-        const Face faceOfS = FaceOf(surface, surface.Triangles[s]);
-        for (vtkIdType t : local.Candidates)
-        {
-          if (BoxesOverlap(boxes[s], boxes[t]) && PairIntersects(faceOfS,
-                                                    surface.Triangles[s],
-                                                    FaceOf(surface, surface.Triangles[t]),
-                                                    surface.Triangles[t]))
+          ++local.Pairs;
+          // Keep the smallest pairs (threads take chunks in any order).
+          const std::pair<vtkIdType, vtkIdType> pair(s, t);
+          if (this->KeepAllPairs)
           {
-            ++local.Pairs;
-            // Keep the smallest pairs (threads take chunks in any order).
-            const std::pair<vtkIdType, vtkIdType> pair(s, t);
-            if (this->KeepAllPairs)
-            {
-              local.Examples.push_back(pair);
-              continue;
-            }
-            local.Examples.insert(
-              std::upper_bound(local.Examples.begin(), local.Examples.end(), pair), pair);
-            if (local.Examples.size() > this->MaximumExamples)
-            {
-              local.Examples.pop_back();
-            }
+            local.Examples.push_back(pair);
+            continue;
+          }
+          local.Examples.insert(
+            std::upper_bound(local.Examples.begin(), local.Examples.end(), pair), pair);
+          if (local.Examples.size() > this->MaximumExamples)
+          {
+            local.Examples.pop_back();
           }
         }
       }
-    });
-  for (Found& local : found)
+    }
+  };
+  auto add = [&](const Found& local)
   {
     result.Pairs += local.Pairs;
     result.Examples.insert(result.Examples.end(), local.Examples.begin(), local.Examples.end());
+  };
+  if (this->Serial)
+  {
+    Found all;
+    scan(all, 0, numberOfTriangles);
+    add(all);
+  }
+  else
+  {
+    vtkSMPThreadLocal<Found> found;
+    vtkSMPTools::For(0,
+      numberOfTriangles,
+      [&](vtkIdType begin, vtkIdType end) { scan(found.Local(), begin, end); });
+    for (const Found& local : found)
+    {
+      add(local);
+    }
   }
   std::sort(result.Examples.begin(), result.Examples.end());
   if (!this->KeepAllPairs && result.Examples.size() > this->MaximumExamples)

@@ -43,6 +43,9 @@ public:
 
   std::size_t MaximumExamples = 10;
   bool KeepAllPairs = false;
+  /// On: the whole check runs in the calling thread (called from inside a
+  /// parallel loop, where a nested vtkSMPTools loop would only contend).
+  bool Serial = false;
 
   /// `points` 3 coordinates per point, `triangles` 3 point ids per triangle.
   Result Execute(const std::vector<double>& points, const std::vector<vtkIdType>& triangles) const;

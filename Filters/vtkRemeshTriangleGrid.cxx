@@ -148,9 +148,19 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
   }
 
   // Triangle -> cells in three passes: count, offsets, fill.
+  auto forTriangles = [&](auto&& pass)
+  {
+    if (this->Serial)
+    {
+      pass(0, numberOfTriangles);
+    }
+    else
+    {
+      vtkSMPTools::For(0, numberOfTriangles, pass);
+    }
+  };
   this->TriangleCellOffsets.assign(numberOfTriangles + 1, 0);
-  vtkSMPTools::For(0,
-    numberOfTriangles,
+  forTriangles(
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)
@@ -167,8 +177,7 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
     this->TriangleCellOffsets.end(),
     this->TriangleCellOffsets.begin());
   this->TriangleCells.resize(this->TriangleCellOffsets.back());
-  vtkSMPTools::For(0,
-    numberOfTriangles,
+  forTriangles(
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)

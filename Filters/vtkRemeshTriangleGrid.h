@@ -45,6 +45,9 @@ public:
   vtkIdType MinimumCells = 0;
   /// Off: `Boxes` is freed once the grid is built (the queries do not need it).
   bool KeepBoxes = true;
+  /// On: Build() runs in the calling thread (called from inside a parallel
+  /// loop, where a nested vtkSMPTools loop would only contend with it).
+  bool Serial = false;
 
   /// Builds the grid over `triangles` (3 point ids each) of `points` (3
   /// coordinates each); both must outlive the grid. A triangle with
