@@ -22,3 +22,52 @@ TEST(RemeshSelfIntersection, CrossingTrianglesArePairsAndNeighboursAreNot)
   EXPECT_EQ(degenerate.Degenerate, 1);
   EXPECT_EQ(degenerate.Pairs, 0);
 }
+
+TEST(RemeshSelfIntersection, SerialGivesTheSamePairsAsTheThreads)
+{
+  // Two 12 x 12 triangulated sheets, one tilted through the other, and a
+  // degenerate triangle: the serial check (run inside a parallel loop) must
+  // count and list what the threaded one does.
+  std::vector<double> points;
+  std::vector<vtkIdType> triangles;
+  const int n = 12;
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const vtkIdType first = static_cast<vtkIdType>(points.size() / 3);
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        const double u = static_cast<double>(i) / n, v = static_cast<double>(j) / n;
+        if (sheet == 0)
+        {
+          points.insert(points.end(), { u, v, 0.0 });
+        }
+        else
+        {
+          points.insert(points.end(), { u, 0.1 + 0.8 * v, -0.4 + 0.8 * v + 0.05 * u });
+        }
+      }
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType a = first + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        triangles.insert(triangles.end(), { a, b, d, a, d, c });
+      }
+    }
+  }
+  triangles.insert(triangles.end(), { 0, 0, 1 });
+  vtkRemeshSelfIntersection threaded, serial;
+  threaded.KeepAllPairs = serial.KeepAllPairs = true;
+  serial.Serial = true;
+  const auto expected = threaded.Execute(points, triangles);
+  const auto got = serial.Execute(points, triangles);
+  EXPECT_GT(expected.Pairs, 10);
+  EXPECT_EQ(got.Pairs, expected.Pairs);
+  EXPECT_EQ(got.Examples, expected.Examples);
+  EXPECT_EQ(got.Degenerate, 1);
+  EXPECT_EQ(got.GridCells, expected.GridCells);
+  EXPECT_EQ(got.CellEntries, expected.CellEntries);
+}
