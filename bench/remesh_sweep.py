@@ -181,6 +181,17 @@ MAX_SAMPLES = 20000  # per distance measurement
 FIDELITY = True  # --no-fidelity turns the two-sided and feature measures off
 
 
+def cpu_counters():
+    """The machine's CPU time counters (/proc/stat, all CPUs): (steal, total)
+    in clock ticks, or None where there is no /proc/stat."""
+    try:
+        with open("/proc/stat") as stream:
+            fields = [int(v) for v in stream.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    return (fields[7] if len(fields) > 7 else 0), sum(fields[:8])
+
+
 def stage_seconds(rows):
     """Sums over the runs' reports: the meshing stages (SPEED_TIMINGS) and the fidelity measurement."""
     timings = [(r.get("report") or {}).get("timings_s", {}) for r in rows]
@@ -964,6 +975,7 @@ def main(argv=None):
     os.makedirs(args.out_dir, exist_ok=True)
 
     start = time.monotonic()
+    counters = cpu_counters()
     if args.no_snapshot:
         args.run_tool, args.run_checker, args.env = args.tool, checker_next_to(args.tool), None
         identity = {"source": args.tool, "snapshot": False}
@@ -1003,6 +1015,11 @@ def main(argv=None):
                           [get(row).rjust(w) for _, w, get in COLUMNS] + [status_text(row)])
         del ref
     elapsed = time.monotonic() - start
+    steal = None
+    if counters is not None and cpu_counters() is not None:
+        later = cpu_counters()
+        if later[1] > counters[1]:
+            steal = (later[0] - counters[0]) / (later[1] - counters[1])
 
     ok = [r for r in rows if r["status"] == "ok"]
     valid = [r for r in ok if r.get("valid") == "yes"]
@@ -1021,7 +1038,7 @@ def main(argv=None):
         "failing_files": failing,
         "exit0_invalid": ["%s @ %g (%s): %s" % (r["file"], r["relative"], r["recovery"], r["valid"])
                           for r in invalid_ok],
-        "skipped": [s[0] for s in skipped], "elapsed_s": elapsed,
+        "skipped": [s[0] for s in skipped], "elapsed_s": elapsed, "cpu_steal_fraction": steal,
         "tool": identity,
     }
     print()
@@ -1059,6 +1076,9 @@ def main(argv=None):
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
     print("seconds over the ok runs: meshing (%s) %.2f, fidelity measurement %.2f"
           % (" + ".join(SPEED_TIMINGS), summary["seconds"]["meshing"], summary["seconds"]["fidelity"]))
+    if steal is not None:
+        print("CPU time the hypervisor took from this machine during the sweep (/proc/stat steal): "
+              "%.1f%%" % (100.0 * steal))
     print("peak resident memory of a run (ok runs): median %s MB, largest %s MB"
           % (fmt(summary["peak_mb"]["median"], "%.0f"), fmt(summary["peak_mb"]["largest"], "%.0f")))
 
