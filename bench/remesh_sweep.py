@@ -702,26 +702,24 @@ def validate(output_path, ref, h, checker=None, baseline=None):
     result["triangle_ids"] = triangles
     result["xyz"] = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)
     result["folds"] = folds(triangles, result["normals"], surface, ref)
+    patch_array = surface.GetCellData().GetArray("PatchId")
+    patch = vtk_to_numpy(patch_array) if patch_array is not None else None
     if baseline is not None and np.array_equal(baseline[0], triangles):
         dots = np.einsum("ij,ij->i", baseline[1], result["normals"])
         result["flips"] = int((dots <= 0.0).sum())
         checks["flipped"] = result["flips"] == 0
-        patch = surface.GetCellData().GetArray("PatchId")
-        result.update(ridge_sharpness(triangles, baseline[1], result["normals"],
-                                      patch=vtk_to_numpy(patch) if patch is not None else None))
+        result.update(ridge_sharpness(triangles, baseline[1], result["normals"], patch=patch))
         if patch is not None and h:
-            moved = corner_moves(triangles, vtk_to_numpy(patch), baseline[2], result["xyz"])
+            moved = corner_moves(triangles, patch, baseline[2], result["xyz"])
             if moved is not None:
                 result["corners"], result["corners_moved_h"] = moved[0], moved[1] / h
     else:
         checks["flipped"] = None
 
-    patch = surface.GetCellData().GetArray("PatchId")
-    result["patch_ids"] = int(np.unique(vtk_to_numpy(patch)).size) if patch is not None else None
+    result["patch_ids"] = int(np.unique(patch).size) if patch is not None else None
 
     if ref is not None and h:
-        xyz = vtk_to_numpy(surface.GetPoints().GetData()).astype(np.float64)[info["used_points"]]
-        distances = ref.distances(xyz)
+        distances = ref.distances(result["xyz"][info["used_points"]])
         result["dmax_h"] = float(distances.max() / h)
         result["dmean_h"] = float(distances.mean() / h)
         if FIDELITY:
@@ -1016,10 +1014,9 @@ def main(argv=None):
         del ref
     elapsed = time.monotonic() - start
     steal = None
-    if counters is not None and cpu_counters() is not None:
-        later = cpu_counters()
-        if later[1] > counters[1]:
-            steal = (later[0] - counters[0]) / (later[1] - counters[1])
+    later = cpu_counters()
+    if counters is not None and later is not None and later[1] > counters[1]:
+        steal = (later[0] - counters[0]) / (later[1] - counters[1])
 
     ok = [r for r in rows if r["status"] == "ok"]
     valid = [r for r in ok if r.get("valid") == "yes"]
@@ -1050,28 +1047,23 @@ def main(argv=None):
               "undone %d" % (mode, len(compared), sum(r["flips"] for r in compared),
                              sum(r.get("moved") or 0 for r in compared),
                              sum(r.get("undone") or 0 for r in compared)))
-        with_ridges = [r for r in compared if r.get("ridges")]
-        if with_ridges:
-            ridges = sum(r["ridges"] for r in with_ridges)
-            print("recovery %s: ridges of the none runs %d, still ridges %.4f, kept half their angle %.4f "
+        for prefix, what in (("", "ridges of the none runs"),
+                             ("line_", "of them between two patches (on lines)")):
+            with_ridges = [r for r in compared if r.get(prefix + "ridges")]
+            if not with_ridges:
+                continue
+            count, sharp, kept = (prefix + key for key in ("ridges", "ridges_sharp", "ridges_kept"))
+            ridges = sum(r[count] for r in with_ridges)
+            print("recovery %s: %s %d, still ridges %.4f, kept half their angle %.4f "
                   "(worst run %.3f / %.3f)" % (
-                      mode, ridges, sum(r["ridges"] * r["ridges_sharp"] for r in with_ridges) / ridges,
-                      sum(r["ridges"] * r["ridges_kept"] for r in with_ridges) / ridges,
-                      min(r["ridges_sharp"] for r in with_ridges), min(r["ridges_kept"] for r in with_ridges)))
+                      mode, what, ridges, sum(r[count] * r[sharp] for r in with_ridges) / ridges,
+                      sum(r[count] * r[kept] for r in with_ridges) / ridges,
+                      min(r[sharp] for r in with_ridges), min(r[kept] for r in with_ridges)))
         with_corners = [r for r in compared if r.get("corners")]
         if with_corners:
             print("recovery %s: points in three patches or more (corners) %d over %d runs, largest move "
                   "%.3g h" % (mode, sum(r["corners"] for r in with_corners), len(with_corners),
                               max(r["corners_moved_h"] for r in with_corners)))
-        with_lines = [r for r in compared if r.get("line_ridges")]
-        if with_lines:
-            ridges = sum(r["line_ridges"] for r in with_lines)
-            print("recovery %s: of them between two patches (on lines) %d, still ridges %.4f, kept half "
-                  "their angle %.4f (worst run %.3f / %.3f)" % (
-                      mode, ridges, sum(r["line_ridges"] * r["line_ridges_sharp"] for r in with_lines) / ridges,
-                      sum(r["line_ridges"] * r["line_ridges_kept"] for r in with_lines) / ridges,
-                      min(r["line_ridges_sharp"] for r in with_lines),
-                      min(r["line_ridges_kept"] for r in with_lines)))
     print("median mean quality (valid runs): %s" % fmt(summary["median_mean_quality_valid"], "%.4f"))
     print("median triangles/s (ok runs): %s" % fmt(summary["median_triangles_per_s"], "%.0f"))
     print("seconds over the ok runs: meshing (%s) %.2f, fidelity measurement %.2f"
