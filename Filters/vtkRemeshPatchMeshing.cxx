@@ -154,29 +154,39 @@ std::vector<vtkIdType> IsolatedCorners(const vtkRemeshHostSurface& host,
   return isolated;
 }
 
-// Triangle pairs that intersect among `triangles` from triangle `first` on
-// (vtkRemeshSelfIntersection on a compact copy of their points).
-vtkIdType IntersectingPairs(const vtkRemeshMeshPoints& points,
-  const std::vector<vtkIdType>& triangles,
-  std::size_t first)
+// Triangle pairs that intersect among the triangles whose corners are
+// `corners` (3 point ids each), the points at `pointOf(id)`: a compact copy
+// of their points goes to vtkRemeshSelfIntersection, in the calling thread
+// (patches are meshed side by side).
+template <typename PointOf>
+vtkIdType IntersectingPairs(const vtkIdType* corners, std::size_t count, PointOf&& pointOf)
 {
   std::unordered_map<vtkIdType, vtkIdType> compact;
   std::vector<double> xyz;
   std::vector<vtkIdType> ids;
-  ids.reserve(triangles.size() - 3 * first);
-  for (std::size_t i = 3 * first; i < triangles.size(); ++i)
+  ids.reserve(count);
+  for (std::size_t i = 0; i < count; ++i)
   {
-    const auto found = compact.emplace(triangles[i], static_cast<vtkIdType>(xyz.size() / 3));
+    const auto found = compact.emplace(corners[i], static_cast<vtkIdType>(xyz.size() / 3));
     if (found.second)
     {
-      const double* x = points.GetPoint(triangles[i]);
+      const double* x = pointOf(corners[i]);
       xyz.insert(xyz.end(), x, x + 3);
     }
     ids.push_back(found.first->second);
   }
   vtkRemeshSelfIntersection check;
-  check.Serial = true; // patches are meshed side by side
+  check.Serial = true;
   return check.Execute(xyz, ids).Pairs;
+}
+
+// Triangle pairs that intersect among `triangles` from triangle `first` on.
+vtkIdType IntersectingPairs(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  std::size_t first)
+{
+  return IntersectingPairs(triangles.data() + 3 * first, triangles.size() - 3 * first,
+    [&](vtkIdType id) { return points.GetPoint(id); });
 }
 
 // Triangle pairs of the patch's host faces that intersect.
@@ -184,28 +194,16 @@ vtkIdType HostIntersectingPairs(const vtkRemeshHostSurface& host,
   const vtkRemeshPatches& patches,
   vtkIdType patch)
 {
-  std::unordered_map<vtkIdType, vtkIdType> compact;
-  std::vector<double> xyz;
-  std::vector<vtkIdType> ids;
+  std::vector<vtkIdType> corners;
   const vtkIdType count = patches.PatchFaces.GetRowSize(patch);
   const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
   for (vtkIdType i = 0; i < count; ++i)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      const vtkIdType vertex = host.Triangles[3 * faces[i] + k];
-      const auto found = compact.emplace(vertex, static_cast<vtkIdType>(xyz.size() / 3));
-      if (found.second)
-      {
-        const double* x = host.GetPoint(vertex);
-        xyz.insert(xyz.end(), x, x + 3);
-      }
-      ids.push_back(found.first->second);
-    }
+    corners.insert(corners.end(), host.Triangles.begin() + 3 * faces[i],
+      host.Triangles.begin() + 3 * faces[i] + 3);
   }
-  vtkRemeshSelfIntersection check;
-  check.Serial = true;
-  return check.Execute(xyz, ids).Pairs;
+  return IntersectingPairs(corners.data(), corners.size(),
+    [&](vtkIdType vertex) { return host.GetPoint(vertex); });
 }
 
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the

@@ -373,19 +373,9 @@ vtkRemeshSelfIntersection::Result vtkRemeshSelfIntersection::Execute(
   Result result;
   const vtkIdType numberOfTriangles = static_cast<vtkIdType>(surface.Triangles.size());
   result.Triangles = numberOfTriangles;
-  auto forTriangles = [&](auto&& pass)
-  {
-    if (this->Serial)
-    {
-      pass(0, numberOfTriangles);
-    }
-    else
-    {
-      vtkSMPTools::For(0, numberOfTriangles, pass);
-    }
-  };
   std::vector<char> degenerate(numberOfTriangles);
-  forTriangles(
+  vtkRemeshTriangleGrid::For(this->Serial,
+    numberOfTriangles,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)

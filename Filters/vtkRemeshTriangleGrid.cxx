@@ -3,7 +3,6 @@
 #include "vtkRemeshTriangleGrid.h"
 
 #include "vtkRemeshHostLocator.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -148,19 +147,9 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
   }
 
   // Triangle -> cells in three passes: count, offsets, fill.
-  auto forTriangles = [&](auto&& pass)
-  {
-    if (this->Serial)
-    {
-      pass(0, numberOfTriangles);
-    }
-    else
-    {
-      vtkSMPTools::For(0, numberOfTriangles, pass);
-    }
-  };
   this->TriangleCellOffsets.assign(numberOfTriangles + 1, 0);
-  forTriangles(
+  For(this->Serial,
+    numberOfTriangles,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)
@@ -177,7 +166,8 @@ void vtkRemeshTriangleGrid::Build(const std::vector<double>& points,
     this->TriangleCellOffsets.end(),
     this->TriangleCellOffsets.begin());
   this->TriangleCells.resize(this->TriangleCellOffsets.back());
-  forTriangles(
+  For(this->Serial,
+    numberOfTriangles,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType t = begin; t < end; ++t)

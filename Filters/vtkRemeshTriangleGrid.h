@@ -27,6 +27,7 @@
 #define vtkRemeshTriangleGrid_h
 
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
+#include "vtkSMPTools.h"                             // for vtkSMPTools::For
 #include "vtkType.h"                                 // for vtkIdType
 
 #include <array>  // for std::array
@@ -48,6 +49,21 @@ public:
   /// On: Build() runs in the calling thread (called from inside a parallel
   /// loop, where a nested vtkSMPTools loop would only contend with it).
   bool Serial = false;
+
+  /// Calls pass(begin, end) over 0..count: with vtkSMPTools, or at once in
+  /// the calling thread when `serial` (see Serial).
+  template <typename Pass>
+  static void For(bool serial, vtkIdType count, Pass&& pass)
+  {
+    if (serial)
+    {
+      pass(0, count);
+    }
+    else
+    {
+      vtkSMPTools::For(0, count, pass);
+    }
+  }
 
   /// Builds the grid over `triangles` (3 point ids each) of `points` (3
   /// coordinates each); both must outlive the grid. A triangle with
