@@ -76,6 +76,14 @@ add_test(NAME CheckSelfIntersections
 set_tests_properties(CheckSelfIntersections PROPERTIES
   LABELS "bench" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "Traceback")
 
+# The benchmarks' quality breakdown (small angles by how they touch lines).
+add_test(NAME QualityBreakdown
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Bench/TestQualityBreakdown.py"
+    --script "${CMAKE_SOURCE_DIR}/bench/quality_breakdown.py"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/quality-breakdown")
+set_tests_properties(QualityBreakdown PROPERTIES
+  LABELS "bench" TIMEOUT 120 FAIL_REGULAR_EXPRESSION "Traceback")
+
 if (dsr_python)
   add_test(NAME PythonFeatureRecovery
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestFeatureRecovery.py")
