@@ -13,6 +13,7 @@
 #include "vtkPolyData.h"
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshAssembly.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshFeatureStages.h"
 #include "vtkRemeshFidelity.h"
 #include "vtkRemeshHostLocator.h"
@@ -31,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -62,6 +64,31 @@ long EulerCharacteristic(const std::vector<vtkIdType>& triangles)
   const long v = static_cast<long>(std::count(used.begin(), used.end(), 1));
   const long e = static_cast<long>(vtkRemeshAssembly::Edges(triangles).size());
   return v - e + static_cast<long>(triangles.size() / 3);
+}
+
+// Edges on more than two triangles.
+vtkIdType CrowdedEdges(const std::vector<vtkIdType>& triangles)
+{
+  std::vector<std::uint64_t> keys;
+  keys.reserve(triangles.size());
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+  {
+    keys.push_back(vtkRemeshEdgeSet::UndirectedKey(
+      triangles[k], triangles[k % 3 == 2 ? k - 2 : k + 1]));
+  }
+  std::sort(keys.begin(), keys.end());
+  vtkIdType crowded = 0;
+  for (std::size_t i = 0; i < keys.size();)
+  {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i])
+    {
+      ++j;
+    }
+    crowded += j - i > 2 ? 1 : 0;
+    i = j;
+  }
+  return crowded;
 }
 
 // The fraction of triangle sides within [h/sqrt 2, h sqrt 2] of the size
@@ -345,11 +372,23 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   const long meshEuler = EulerCharacteristic(triangles);
   if (hostEuler != meshEuler)
   {
-    vtkWarningMacro(
-      "The remeshed surface has Euler characteristic "
-      << meshEuler << " where the input has " << hostEuler
-      << ": parts of the input that touch at a single point (a pinch or a non-manifold vertex on "
-         "no feature line) come apart.");
+    const vtkIdType hostCrowded = CrowdedEdges(host.Triangles);
+    const vtkIdType meshCrowded = CrowdedEdges(triangles);
+    if (meshCrowded > hostCrowded)
+    {
+      vtkWarningMacro("The remeshed surface has Euler characteristic "
+        << meshEuler << " where the input has " << hostEuler << ": " << meshCrowded
+        << " of its edges have more than two triangles where the input has " << hostCrowded
+        << " (the meshes of two patches overlap there).");
+    }
+    else
+    {
+      vtkWarningMacro(
+        "The remeshed surface has Euler characteristic "
+        << meshEuler << " where the input has " << hostEuler
+        << ": parts of the input that touch at a single point (a pinch or a non-manifold vertex "
+           "on no feature line) come apart.");
+    }
   }
   vtkRemeshAssembly assembly;
   assembly.PointsDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION ||

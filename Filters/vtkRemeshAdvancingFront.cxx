@@ -611,11 +611,15 @@ public:
     return this->TakenEdge(gb, gc) || this->TakenEdge(gc, ga);
   }
   /// True if the edge of global points p, q is an inner edge of a patch
-  /// meshed before.
+  /// meshed before, or an edge of a line that does not bound this patch.
   bool TakenEdge(vtkIdType p, vtkIdType q) const
   {
+    const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(p, q);
     const vtkRemeshEdgeSet* taken = this->Options.TakenEdges;
-    return taken && taken->Contains(vtkRemeshEdgeSet::UndirectedKey(p, q));
+    const vtkRemeshEdgeSet* lines = this->Options.LineEdges;
+    const vtkRemeshEdgeSet* own = this->Options.PatchLineEdges;
+    return (taken && taken->Contains(key)) ||
+      (lines && own && lines->Contains(key) && !own->Contains(key));
   }
   void FileTriangle(vtkIdType t, vtkIdType a, vtkIdType b, vtkIdType c)
   {

@@ -83,6 +83,13 @@ public:
   /// part), both could take the same chord, and four triangles would meet
   /// on it.
   const vtkRemeshEdgeSet* TakenEdges = nullptr;
+  /// Edges (vtkRemeshEdgeSet::UndirectedKey of global point ids) of every
+  /// line, and of this patch's lines, or null: no triangle here may use an
+  /// edge of a line that does not bound this patch. A line between two
+  /// corners that are both on this patch's boundary belongs to the patches
+  /// on its sides only; a triangle here along it would be a third on it.
+  const vtkRemeshEdgeSet* LineEdges = nullptr;
+  const vtkRemeshEdgeSet* PatchLineEdges = nullptr;
   /// If set, a failed Execute() appends the line points and corners (global
   /// ids) at the ends of the sides it could not close: where it got stuck.
   std::vector<vtkIdType>* StuckLinePoints = nullptr;

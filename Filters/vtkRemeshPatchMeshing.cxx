@@ -226,6 +226,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   vtkRemeshLocalRemesher::Counts& localCounts,
   vtkIdType& retries,
   const vtkRemeshEdgeSet& taken,
+  const vtkRemeshEdgeSet& lineEdges,
   std::string& warning,
   const std::function<bool(double)>& progress = nullptr)
 {
@@ -236,6 +237,13 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   const vtkRemeshStatus aborted{ false, "aborted" };
   const vtkIdType patch = locator.GetPatch();
   const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
+  // The edges of this patch's own lines, inner lines given up included: of
+  // all line edges, the only ones its triangles may use.
+  vtkRemeshEdgeSet ownLineEdges;
+  for (const auto& side : front)
+  {
+    ownLineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(side[0], side[1]));
+  }
   const std::size_t first = triangles.size() / 3;
   const vtkIdType firstPoint = points.GetNumberOfPoints();
   auto restart = [&]()
@@ -304,6 +312,8 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.Patch = patch;
       advancing.ExpectedEulerCharacteristic = euler;
       advancing.TakenEdges = &taken;
+      advancing.LineEdges = &lineEdges;
+      advancing.PatchLineEdges = &ownLineEdges;
       advancing.StuckLinePoints = &stuck;
       advancing.RejectTurnedTriangles = rejectTurned;
       if (progress)
@@ -581,7 +591,7 @@ struct PatchMeshing
               mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
                 this->Patches, this->LinePoints, this->Size, this->Euler[patch],
                 this->MinimumAngle, workspace, mesh.Triangles, mesh.Front, mesh.Local,
-                mesh.Retries, none, mesh.Warning, within);
+                mesh.Retries, none, lineEdges, mesh.Warning, within);
               mesh.Points = Slice(workspace, linePointCount);
               meshed(1);
             }
@@ -607,7 +617,7 @@ struct PatchMeshing
           mesh = Mesh();
           mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features, this->Patches,
             this->LinePoints, this->Size, this->Euler[patch], this->MinimumAngle, points,
-            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, mesh.Warning, within);
+            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, lineEdges, mesh.Warning, within);
           if (stop)
           {
             this->Out.Aborted = true;

@@ -224,6 +224,34 @@ TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
 }
 
+TEST(SharedData, NoPatchTakesAnEdgeOfAnotherPatchsLine)
+{
+  // The foot bones scan at d/50 with DanglingLineLength 1: a patch that
+  // closed its front without 8 of its inner lines took a triangle across a
+  // line between two other patches, whose two ends were corners on its own
+  // boundary. That line edge had four triangles (the same triangle in two
+  // patches, turned), and the output's Euler characteristic was one more
+  // than the input's, with a warning that blamed a pinch (measured). A
+  // patch's triangles may now use no edge of a line that does not bound it.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("medical/footbones_vtk.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(0.02);
+  remesher->SetDanglingLineLength(1.0);
+  remesher->SetMeasureFidelity(false);
+  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(result.Messages.find("The remeshed surface has Euler characteristic"), std::string::npos)
+    << result.Messages;
+}
+
 TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
 {
   // The DTC hull with every dangling ridge kept (DanglingLineLength 0): the
