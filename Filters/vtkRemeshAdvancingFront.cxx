@@ -315,6 +315,14 @@ private:
   template<typename Visit>
   void VisitNear(const Vec& low, const Vec& high, double margin, Visit&& visit);
   bool TrySide(int side);
+  /// False for a triangle of three line points that lies along another
+  /// patch rather than its own: the projection of its centroid onto this
+  /// patch ends on the patch's boundary, next to a face of another patch
+  /// less than half as far (a chord across a strip of another patch between
+  /// two of this patch's lines, as across the edge of a thin wall); and,
+  /// with Options.RejectTurnedLineTriangles, for one whose normal turns by
+  /// more than 78 degrees from the host's there (turned over: a fold).
+  bool OnOwnSurface(int a, int b, int c, vtkIdType hint);
   bool Valid(int a,
     int b,
     int c,
@@ -1022,6 +1030,33 @@ bool Front::Seed()
 }
 
 //------------------------------------------------------------------------------
+bool Front::OnOwnSurface(int a, int b, int c, vtkIdType hint)
+{
+  const Local& pa = this->Locals[a];
+  const Local& pb = this->Locals[b];
+  const Local& pc = this->Locals[c];
+  if (!(pa.OnLine && pb.OnLine && pc.OnLine) || !this->Options.RejectTurnedTriangles)
+  {
+    // An inner point is on this patch (the crossing checks see it); the last
+    // resort (no check against turned triangles) does not look either.
+    return true;
+  }
+  const Vec centroid = (pa.X + pb.X + pc.X) * (1.0 / 3.0);
+  const vtkRemeshHostPoint at = this->Locator.Project(&centroid.x, hint);
+  if (at.Face < 0 || this->Locator.NearerOtherPatch(&centroid.x, at))
+  {
+    return false;
+  }
+  if (!this->Options.RejectTurnedLineTriangles)
+  {
+    return true;
+  }
+  Vec normal;
+  this->Locator.Normal(at.Face, at.Bary, &normal.x);
+  return (pb.X - pa.X).Cross(pc.X - pa.X).Unit().Dot(normal) > 0.2;
+}
+
+//------------------------------------------------------------------------------
 bool Front::Valid(int a,
   int b,
   int c,
@@ -1503,7 +1538,8 @@ bool Front::TrySide(int side)
     if (candidate.Point >= 0)
     {
       if (this->Valid(
-            s.A, s.B, candidate.Point, this->Locals[candidate.Point].X, n, t, d, m, r, level, side))
+            s.A, s.B, candidate.Point, this->Locals[candidate.Point].X, n, t, d, m, r, level, side) &&
+        this->OnOwnSurface(s.A, s.B, candidate.Point, mid.Face))
       {
         ++this->Stats.ExistingPoints;
         this->Accept(side, candidate.Point);
@@ -1935,6 +1971,9 @@ std::string Front::CloseHoles(std::size_t largest)
           clean = edges.insert(key).second && !this->UsedEdges.Contains(key) &&
                   !this->TakenEdge(t[k], t[(k + 1) % 3]);
         }
+        clean = clean &&
+          this->OnOwnSurface(this->FindLocal(t[0]), this->FindLocal(t[1]), this->FindLocal(t[2]),
+            this->Points.HostFace[t[0]]);
       }
     }
     if (clean)

@@ -94,8 +94,16 @@ public:
   /// ids) at the ends of the sides it could not close: where it got stuck.
   std::vector<vtkIdType>* StuckLinePoints = nullptr;
   /// A closed front with a triangle turned over (facing against the host
-  /// and its points' normals) does not count as meshed.
+  /// and its points' normals) does not count as meshed, and no triangle of
+  /// three line points may lie along another patch (see the front's
+  /// OnOwnSurface); off, the last resort of vtkRemeshPatchMeshing.
   bool RejectTurnedTriangles = true;
+  /// No triangle of three line points may turn from its patch by more than
+  /// 78 degrees (cosine 0.2 between its normal and the host's under its
+  /// centroid): where a front closes round a thin part or an inner ridge by
+  /// turning such a triangle over, a fold. vtkRemeshPatchMeshing runs the
+  /// front without this where it cannot close with it.
+  bool RejectTurnedLineTriangles = true;
   /// If set, called every 1024 triangles with the fraction of the triangles
   /// the patch's area asks for that are made (below 1); returning true stops
   /// the front, and Execute() fails with the message "aborted".

@@ -102,6 +102,60 @@ double vtkRemeshHostLocator::Facing(vtkIdType face,
 }
 
 //------------------------------------------------------------------------------
+bool vtkRemeshHostLocator::NearerOtherPatch(const double x[3], const vtkRemeshHostPoint& at) const
+{
+  if (at.Face < 0 || !(at.Distance > 0.0))
+  {
+    return false;
+  }
+  const double tiny = 1e-9;
+  int zeros = 0, zero = -1, one = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (at.Bary[k] < tiny)
+    {
+      ++zeros;
+      zero = k;
+    }
+    else
+    {
+      one = k;
+    }
+  }
+  const vtkIdType* faces = nullptr;
+  vtkIdType count = 0;
+  if (zeros == 1)
+  {
+    const vtkIdType edge = this->Host.FaceEdges[3 * at.Face + (zero + 1) % 3];
+    faces = this->Host.EdgeFaces.GetRow(edge);
+    count = this->Host.EdgeFaces.GetRowSize(edge);
+  }
+  else if (zeros == 2)
+  {
+    const vtkIdType vertex = this->Host.Triangles[3 * at.Face + one];
+    faces = this->Host.VertexFaces.GetRow(vertex);
+    count = this->Host.VertexFaces.GetRowSize(vertex);
+  }
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const vtkIdType face = faces[i];
+    if (this->FacePatch[face] == this->Patch)
+    {
+      continue;
+    }
+    double closest[3], bary[3];
+    const vtkIdType* ids = this->Host.Triangles.data() + 3 * face;
+    const double distance = ClosestPointOnTriangle(x, this->Host.GetPoint(ids[0]),
+      this->Host.GetPoint(ids[1]), this->Host.GetPoint(ids[2]), closest, bary);
+    if (distance < 0.5 * at.Distance)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 void vtkRemeshHostLocator::BuildNormals()
 {
   this->VertexSlot.assign(this->Host.GetNumberOfPoints(), -1);

@@ -86,6 +86,12 @@ public:
   /// `direction`. A point on a line faces the sides that touch it there.
   double Facing(vtkIdType face, const double bary[3], const double direction[3]) const;
 
+  /// For `at`, the projection of x onto this patch: whether it ended on the
+  /// patch's boundary (a host edge or vertex) next to a face of another
+  /// patch that lies less than half as far from x. Then x lies along that
+  /// other patch, not this one (a chord across a strip of another patch
+  /// between two of this patch's lines).
+  bool NearerOtherPatch(const double x[3], const vtkRemeshHostPoint& at) const;
   /// The patch's smooth normal at barycentric coordinates `bary` of `face`:
   /// area-weighted vertex normals of this patch's faces only (so a ridge
   /// point gets the normal of this side), interpolated and normalised. Far

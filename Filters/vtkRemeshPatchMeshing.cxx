@@ -264,6 +264,13 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     vtkRemeshMeshPoints Points;
     std::vector<vtkIdType> Triangles;
   } crossed;
+  // The first mesh from the host faces refused for an edge of a patch meshed
+  // before, kept as the last resort.
+  struct
+  {
+    vtkRemeshMeshPoints Points;
+    std::vector<vtkIdType> Triangles;
+  } collided;
   auto crosses = [&](vtkRemeshStatus& result)
   {
     if (!result.Ok)
@@ -291,6 +298,9 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       result = { false, std::to_string(pairs) + " pair(s) of its triangles intersect" };
     }
   };
+  // Whether the front refuses triangles of three line points turned from
+  // the patch (vtkRemeshAdvancingFront::RejectTurnedLineTriangles).
+  bool strictLines = true;
   auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts,
                    bool rejectTurned = true)
   {
@@ -316,6 +326,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       advancing.PatchLineEdges = &ownLineEdges;
       advancing.StuckLinePoints = &stuck;
       advancing.RejectTurnedTriangles = rejectTurned;
+      advancing.RejectTurnedLineTriangles = rejectTurned && strictLines;
       if (progress)
       {
         advancing.Progress = [&](double fraction)
@@ -341,6 +352,15 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // crossing triangles, with a warning, else the failure `message`.
   auto keepCrossed = [&](const std::string& message)
   {
+    if (crossed.Pairs == 0 && !collided.Triangles.empty())
+    {
+      points = std::move(collided.Points);
+      triangles = std::move(collided.Triangles);
+      warning = "no mesh of it that leaves the edges of the patches meshed before alone was "
+                "found (" +
+        message + "); the one from its host faces is kept, and overlaps one of them";
+      return vtkRemeshStatus{};
+    }
     if (crossed.Pairs == 0)
     {
       return vtkRemeshStatus{ false, message };
@@ -351,6 +371,26 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       "); one with " + std::to_string(crossed.Pairs) + " pair(s) of intersecting triangles is kept";
     return vtkRemeshStatus{};
   };
+  // A mesh made from the host faces does not see the chords that the
+  // patches meshed before took: where the two sheets of a flattened part
+  // meet (x43's fin tips with feature angle 20), it took the chord the other
+  // sheet had, and four triangles met on it.
+  auto takesTaken = [&]()
+  {
+    for (std::size_t t = first; t < triangles.size() / 3; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint64_t key =
+          vtkRemeshEdgeSet::UndirectedKey(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3]);
+        if (taken.Contains(key))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   auto local = [&]()
   {
     restart();
@@ -359,6 +399,15 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     remesher.ExpectedEulerCharacteristic = euler;
     vtkRemeshStatus result = remesher.Execute(
       locator, host, features, patches, linePoints, size, front, points, triangles, localCounts);
+    if (result.Ok && takesTaken())
+    {
+      if (collided.Triangles.empty())
+      {
+        collided.Points = points;
+        collided.Triangles = triangles;
+      }
+      result = { false, "its mesh took an edge that a patch meshed before has" };
+    }
     crosses(result);
     return result;
   };
@@ -372,7 +421,13 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       return kept;
     }
     restart();
-    const vtkRemeshStatus advanced = advance(front, 4);
+    vtkRemeshStatus advanced = advance(front, 4);
+    if (!advanced.Ok && !stopped)
+    {
+      strictLines = false; // as below
+      restart();
+      advanced = advance(front, 4);
+    }
     if (stopped)
     {
       return aborted;
@@ -391,11 +446,6 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
                                      "of its lines failed (" +
                            kept.Message + "), and so did the front: " + advanced.Message);
   }
-  const vtkRemeshStatus advanced = advance(front, 4);
-  if (advanced.Ok || stopped)
-  {
-    return stopped ? aborted : advanced;
-  }
   // Where the front got stuck at an inner line of the patch, that line is
   // given up and the front runs again (a few times, each time without the
   // inner lines it got stuck at so far), before the whole patch is meshed
@@ -403,37 +453,57 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // the front's quality over the whole patch.
   const auto inner = InnerLines(patches, linePoints, patch);
   std::vector<vtkIdType> leftOut;
-  vtkRemeshStatus without = advanced;
-  for (int round = 0; round < 3 && !without.Ok && !inner.empty(); ++round)
+  auto frontThenInner = [&](vtkRemeshStatus& advanced)
   {
-    const std::size_t before = leftOut.size();
-    std::sort(stuck.begin(), stuck.end());
-    for (const auto& line : inner)
+    advanced = advance(front, 4);
+    leftOut.clear();
+    vtkRemeshStatus without = advanced;
+    for (int round = 0; round < 3 && !without.Ok && !stopped && !inner.empty(); ++round)
     {
-      const bool touched = std::any_of(line.second.begin(), line.second.end(),
-        [&](vtkIdType id) { return std::binary_search(stuck.begin(), stuck.end(), id); });
-      if (touched && !std::binary_search(leftOut.begin(), leftOut.end(), line.first))
+      const std::size_t before = leftOut.size();
+      std::sort(stuck.begin(), stuck.end());
+      for (const auto& line : inner)
       {
-        leftOut.insert(std::upper_bound(leftOut.begin(), leftOut.end(), line.first), line.first);
+        const bool touched = std::any_of(line.second.begin(), line.second.end(),
+          [&](vtkIdType id) { return std::binary_search(stuck.begin(), stuck.end(), id); });
+        if (touched && !std::binary_search(leftOut.begin(), leftOut.end(), line.first))
+        {
+          leftOut.insert(std::upper_bound(leftOut.begin(), leftOut.end(), line.first), line.first);
+        }
       }
+      if (leftOut.size() == before)
+      {
+        break; // stuck elsewhere: giving up more lines would not help
+      }
+      restart();
+      without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
     }
-    if (leftOut.size() == before)
-    {
-      break; // stuck elsewhere: giving up more lines would not help
-    }
+    return without;
+  };
+  vtkRemeshStatus advanced;
+  vtkRemeshStatus without = frontThenInner(advanced);
+  if (!without.Ok && !stopped)
+  {
+    // Then as before the check against turned triangles of line points: a
+    // front that closes only by turning one over (a fold) still beats the
+    // whole patch meshed from its host faces (the camel head scan at d/50).
+    strictLines = false;
     restart();
-    without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
-    if (stopped)
-    {
-      return aborted;
-    }
+    without = frontThenInner(advanced);
+  }
+  if (stopped)
+  {
+    return aborted;
   }
   if (without.Ok)
   {
-    frontCounts.DroppedInnerLines += static_cast<vtkIdType>(leftOut.size());
-    warning = "the advancing front could not close round " + std::to_string(leftOut.size()) +
-      " inner line(s) of the patch (" + advanced.Message +
-      "); they were given up and the front closed without them";
+    if (!leftOut.empty())
+    {
+      frontCounts.DroppedInnerLines += static_cast<vtkIdType>(leftOut.size());
+      warning = "the advancing front could not close round " + std::to_string(leftOut.size()) +
+        " inner line(s) of the patch (" + advanced.Message +
+        "); they were given up and the front closed without them";
+    }
     return without;
   }
   const vtkRemeshStatus kept = local();

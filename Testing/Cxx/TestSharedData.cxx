@@ -252,6 +252,38 @@ TEST(SharedData, NoPatchTakesAnEdgeOfAnotherPatchsLine)
     << result.Messages;
 }
 
+TEST(SharedData, TheTwoSheetsOfAFlattenedPartDoNotOverlap)
+{
+  // x43's fins end in flattened tips where two patches (the fin's two
+  // sheets, or a sheet and the strip along its edge) meet along all of a
+  // small boundary. Measured before, at d/50: with feature angle 45 a sheet's
+  // front closed across the strip by clipping ears of three line points
+  // that lie along the strip, not the sheet (32 edges on four triangles, 22
+  // triangles twice); with feature angle 20 a sheet meshed from its host
+  // faces took the chord the other sheet had taken (2 such edges, at d/100
+  // 2 as well). A triangle of three line points must now lie along its own
+  // patch, and a mesh from the host faces may not take a taken chord.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("aero/x43_hypervehicle.stl", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  for (const double angle : { 20.0, 45.0 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(input);
+    remesher->SetRelativeEdgeLength(0.02);
+    remesher->SetFeatureAngle(angle);
+    remesher->SetMeasureFidelity(false);
+    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << angle << ": " << result.Message;
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << angle;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh)) << angle;
+    EXPECT_EQ(result.Messages.find("overlap"), std::string::npos) << angle << ": " << result.Messages;
+  }
+}
+
 TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
 {
   // The DTC hull with every dangling ridge kept (DanglingLineLength 0): the
