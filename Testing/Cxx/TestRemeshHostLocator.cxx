@@ -44,3 +44,53 @@ TEST(RemeshHostLocator, EachSideOfAnInternalLineHasItsOwnNormal)
       << "face " << face;
   }
 }
+
+TEST(RemeshHostLocator, APointAlongAnotherPatchIsToldFromOneAlongItsOwn)
+{
+  // A thin wall's side (patch 0, the plane y = 0 for z in [0, 1]) meets the
+  // strip along its top (patch 1, the plane z = 1 for y in [0, 0.1]) at the
+  // edge z = 1, y = 0. A point just above the strip projects onto the wall's
+  // top edge but lies along the strip: the wall's locator says so. A point
+  // in front of the wall projects inside it; one beside the wall, off its
+  // edge but far from the strip, is no nearer the strip than the wall.
+  std::vector<double> points = {
+    0, 0, 0, // 0
+    1, 0, 0, // 1
+    1, 0, 1, // 2
+    0, 0, 1, // 3
+    1, 0.1, 1, // 4
+    0, 0.1, 1, // 5
+  };
+  // Wall faces toward -y, strip toward +z.
+  std::vector<vtkIdType> triangles = { 0, 1, 2, 0, 2, 3, 3, 2, 4, 3, 4, 5 };
+  vtkRemeshHostSurface::Options options;
+  options.RepairOrientation = false;
+  const vtkRemeshHostSurface host = vtkRemeshHostSurface::Build(
+    std::move(points), std::move(triangles), { { 0, 1, 0, 0.1, 0, 1 } }, options);
+  vtkRemeshPatches patches;
+  patches.FacePatch = { 0, 0, 1, 1 };
+  patches.NumberOfPatches = 2;
+  patches.PatchFaces.Offsets = { 0, 2, 4 };
+  patches.PatchFaces.Values = { 0, 1, 2, 3 };
+  vtkRemeshHostLocator wall(host, patches, 0);
+
+  const double onStrip[3] = { 0.5, 0.05, 1.001 };
+  const vtkRemeshHostPoint a = wall.Project(onStrip, -1);
+  ASSERT_GE(a.Face, 0);
+  EXPECT_NEAR(a.X[2], 1.0, 1e-12); // on the wall's top edge
+  EXPECT_TRUE(wall.NearerOtherPatch(onStrip, a));
+
+  const double inFront[3] = { 0.5, -0.05, 0.5 };
+  const vtkRemeshHostPoint b = wall.Project(inFront, -1);
+  EXPECT_FALSE(wall.NearerOtherPatch(inFront, b));
+
+  const double beside[3] = { 0.5, -0.05, 1.02 }; // off the top, on the wall's side
+  const vtkRemeshHostPoint c = wall.Project(beside, -1);
+  ASSERT_GE(c.Face, 0);
+  EXPECT_FALSE(wall.NearerOtherPatch(beside, c));
+
+  // The strip's own locator: the point above it is along its own patch.
+  vtkRemeshHostLocator strip(host, patches, 1);
+  const vtkRemeshHostPoint d = strip.Project(onStrip, -1);
+  EXPECT_FALSE(strip.NearerOtherPatch(onStrip, d));
+}
