@@ -1053,7 +1053,12 @@ bool Front::OnOwnSurface(int a, int b, int c, vtkIdType hint)
   }
   Vec normal;
   this->Locator.Normal(at.Face, at.Bary, &normal.x);
-  return (pb.X - pa.X).Cross(pc.X - pa.X).Unit().Dot(normal) > 0.2;
+  if ((pb.X - pa.X).Cross(pc.X - pa.X).Unit().Dot(normal) > 0.2)
+  {
+    return true;
+  }
+  ++this->Stats.TurnedLineTriangles;
+  return false;
 }
 
 //------------------------------------------------------------------------------

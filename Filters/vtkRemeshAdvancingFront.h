@@ -52,6 +52,7 @@ public:
     vtkIdType DroppedDanglingLines = 0; ///< dangling lines the mesh closed over, given up
     vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
     vtkIdType Intersecting = 0; ///< patch meshes refused because their triangles intersect
+    vtkIdType TurnedLineTriangles = 0; ///< refused by RejectTurnedLineTriangles
 
     Counts& operator+=(const Counts& other)
     {
@@ -64,6 +65,7 @@ public:
       this->DroppedDanglingLines += other.DroppedDanglingLines;
       this->DroppedInnerLines += other.DroppedInnerLines;
       this->Intersecting += other.Intersecting;
+      this->TurnedLineTriangles += other.TurnedLineTriangles;
       return *this;
     }
   };

@@ -421,8 +421,9 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       return kept;
     }
     restart();
+    const vtkIdType refused = frontCounts.TurnedLineTriangles;
     vtkRemeshStatus advanced = advance(front, 4);
-    if (!advanced.Ok && !stopped)
+    if (!advanced.Ok && !stopped && frontCounts.TurnedLineTriangles > refused)
     {
       strictLines = false; // as below
       restart();
@@ -481,12 +482,14 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     return without;
   };
   vtkRemeshStatus advanced;
+  const vtkIdType refused = frontCounts.TurnedLineTriangles;
   vtkRemeshStatus without = frontThenInner(advanced);
-  if (!without.Ok && !stopped)
+  if (!without.Ok && !stopped && frontCounts.TurnedLineTriangles > refused)
   {
-    // Then as before the check against turned triangles of line points: a
-    // front that closes only by turning one over (a fold) still beats the
-    // whole patch meshed from its host faces (the camel head scan at d/50).
+    // Then as before the check against turned triangles of line points
+    // (where it refused one: else the same again): a front that closes only
+    // by turning one over (a fold) still beats the whole patch meshed from
+    // its host faces (the camel head scan at d/50).
     strictLines = false;
     restart();
     without = frontThenInner(advanced);
