@@ -148,7 +148,33 @@ void AddRecoveryValues(vtkFieldData* fieldData,
 }
 
 //------------------------------------------------------------------------------
-vtkDiscreteSurfaceRemesher::vtkDiscreteSurfaceRemesher() = default;
+vtkDiscreteSurfaceRemesher::vtkDiscreteSurfaceRemesher()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::SetFeatureEdgesConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::SetFeatureEdgesData(vtkPolyData* lines)
+{
+  this->SetInputData(1, lines);
+}
+
+//------------------------------------------------------------------------------
+int vtkDiscreteSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
 
 //------------------------------------------------------------------------------
 vtkDiscreteSurfaceRemesher::~vtkDiscreteSurfaceRemesher()
@@ -179,9 +205,14 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshFeatureStages stages;
   stages.FeatureAngle = this->FeatureAngle;
   stages.CornerAngle = this->CornerAngle;
+  stages.DetectRidges = this->DetectRidges;
+  stages.MergePoints = this->MergePoints;
+  stages.RelativeMergeTolerance = this->RelativeMergeTolerance;
+  stages.RepairOrientation = this->RepairOrientation;
   stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
+  vtkPolyData* userLines = vtkPolyData::GetData(inputVector[1]);
   const vtkRemeshStatus status = stages.Execute(
-    input, nullptr, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });
+    input, userLines, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });
   int result = 1;
   if (!stages.Report(this, status, "Cannot remesh", result))
   {
@@ -488,6 +519,10 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "DetectRidges: " << (this->DetectRidges ? "On" : "Off") << "\n";
+  os << indent << "MergePoints: " << (this->MergePoints ? "On" : "Off") << "\n";
+  os << indent << "RelativeMergeTolerance: " << this->RelativeMergeTolerance << "\n";
+  os << indent << "RepairOrientation: " << (this->RepairOrientation ? "On" : "Off") << "\n";
   os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
      << "\n";
   static const char* const recoveryNames[] = { "None", "ClosestPoint", "Quadratic", "Cubic" };

@@ -102,6 +102,37 @@ public:
 
   ///@{
   /**
+   * The preparation, as in vtkSurfaceFeatureRecovery: DetectRidges (off
+   * keeps only boundary, non-manifold, region and user lines; default on);
+   * MergePoints and RelativeMergeTolerance (points closer than this times
+   * the bounding-box diagonal are merged, range [0, 0.01], default on and
+   * 1e-6); RepairOrientation (consistent faces across manifold edges,
+   * default on).
+   */
+  vtkSetMacro(DetectRidges, bool);
+  vtkGetMacro(DetectRidges, bool);
+  vtkBooleanMacro(DetectRidges, bool);
+  vtkSetMacro(MergePoints, bool);
+  vtkGetMacro(MergePoints, bool);
+  vtkBooleanMacro(MergePoints, bool);
+  vtkSetClampMacro(RelativeMergeTolerance, double, 0.0, 0.01);
+  vtkGetMacro(RelativeMergeTolerance, double);
+  vtkSetMacro(RepairOrientation, bool);
+  vtkGetMacro(RepairOrientation, bool);
+  vtkBooleanMacro(RepairOrientation, bool);
+  ///@}
+
+  /**
+   * Optional line cells marking extra feature edges (input port 1), as in
+   * vtkSurfaceFeatureRecovery: each segment whose two ends lie on host
+   * points joined by a host edge makes that edge a feature edge (a line of
+   * the new mesh).
+   */
+  void SetFeatureEdgesConnection(vtkAlgorithmOutput* output);
+  void SetFeatureEdgesData(vtkPolyData* lines);
+
+  ///@{
+  /**
    * Smallest angle (degrees) the front asks of a new triangle before it
    * relaxes. Range [1, 60]. Default 30.
    */
@@ -247,6 +278,7 @@ protected:
   vtkDiscreteSurfaceRemesher();
   ~vtkDiscreteSurfaceRemesher() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request,
     vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -264,6 +296,10 @@ private:
   double FeatureAngle = 30.0;
   double CornerAngle = 45.0;
   char* RegionArrayName = nullptr;
+  bool DetectRidges = true;
+  bool MergePoints = true;
+  double RelativeMergeTolerance = 1e-6;
+  bool RepairOrientation = true;
   double MinimumAngle = 30.0;
   int SmoothingIterations = 2;
   double DanglingLineLength = 2.0;

@@ -28,7 +28,7 @@
         patch the front cannot close is an error naming the patch, and the
         output is then empty.
       </Documentation>
-      <InputProperty command="SetInputConnection" name="Input">
+      <InputProperty command="SetInputConnection" port_index="0" name="Input">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
@@ -41,6 +41,23 @@
         <Documentation>The surface to remesh: polygonal data. Polygons are split
         into triangles, triangle strips unrolled; vertex and line cells are put
         aside with a warning.</Documentation>
+      </InputProperty>
+      <InputProperty command="SetInputConnection" port_index="1" name="FeatureEdges"
+                     label="Feature Edges" panel_visibility="advanced">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>Optional line cells marking extra feature edges, kept as
+        lines of the new mesh: each segment whose two ends lie on points of the
+        surface joined by an edge makes that edge a feature edge. Default
+        none.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
       </InputProperty>
       <DoubleVectorProperty command="SetRelativeEdgeLength"
                             name="RelativeEdgeLength"
@@ -115,6 +132,50 @@
         angle (degrees) is a corner, kept exactly in the new mesh. Range
         [0, 180]; default 45.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty command="SetDetectRidges"
+                         name="DetectRidges"
+                         label="Detect Ridges"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Marks ridges from the feature angle. Off keeps only
+        boundary, non-manifold, region and user lines. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetMergePoints"
+                         name="MergePoints"
+                         label="Merge Points"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merges points closer than Relative Merge Tolerance times
+        the bounding-box diagonal (STL files store each triangle's corners
+        separately). Off keeps the input's points as they are. Default
+        on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetRelativeMergeTolerance"
+                            name="RelativeMergeTolerance"
+                            label="Relative Merge Tolerance"
+                            number_of_elements="1"
+                            default_values="1e-6"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="0.01" />
+        <Documentation>Merge distance as a fraction of the bounding-box
+        diagonal; 0 merges exactly coincident points only. Range [0, 0.01];
+        default 1e-6.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetRepairOrientation"
+                         name="RepairOrientation"
+                         label="Repair Orientation"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Makes the face orientation consistent across manifold
+        edges (per connected component, the orientation of the larger area
+        wins). Default on.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty command="SetRegionArrayName"
                             name="RegionArrayName"
                             label="Region Array"

@@ -446,8 +446,16 @@ int main(int argc, char* argv[])
   if (!options.FeaturesOnly)
   {
     remesher->SetInputData(input);
+    if (userLines)
+    {
+      remesher->SetFeatureEdgesData(userLines);
+    }
     remesher->SetFeatureAngle(options.FeatureAngle);
     remesher->SetCornerAngle(options.CornerAngle);
+    remesher->SetDetectRidges(options.Ridges);
+    remesher->SetMergePoints(options.Merge);
+    remesher->SetRelativeMergeTolerance(options.MergeTolerance);
+    remesher->SetRepairOrientation(options.RepairOrientation);
     if (!options.RegionArray.empty())
     {
       remesher->SetRegionArrayName(options.RegionArray.c_str());

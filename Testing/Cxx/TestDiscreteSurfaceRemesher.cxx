@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -126,6 +128,71 @@ TEST(DiscreteSurfaceRemesher, CubeGivesAClosedOrientedMeshOfGoodShape)
     patches.insert(static_cast<int>(patch->GetTuple1(c)));
   }
   EXPECT_EQ(patches.size(), 6u);
+}
+
+TEST(DiscreteSurfaceRemesher, ThePreparationSettingsAndUserLinesReachTheFeatures)
+{
+  // DetectRidges, MergePoints, RepairOrientation and the feature edges of
+  // port 1 were settings of vtkSurfaceFeatureRecovery only: surface-remesh
+  // took --no-ridges and --feature-edges and the remesher ignored them.
+  auto cube = RemeshTestShapes::Cube();
+  {
+    // No ridges: the closed cube is one patch without lines.
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(cube);
+    remesher->SetRelativeEdgeLength(0.08);
+    remesher->DetectRidgesOff();
+    remesher->SetMeasureFidelity(false);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_EQ(result.Count("RidgeEdges"), 0);
+    EXPECT_EQ(result.Count("NumberOfLines"), 0);
+    EXPECT_EQ(result.Count("NumberOfPatches"), 1);
+  }
+  {
+    // No ridges but a user loop of the four edges of the cube's bottom
+    // face: two patches, the bottom and the rest.
+    vtkNew<vtkPoints> points;
+    for (const auto& p : { std::array<double, 3>{ -0.5, -0.5, -0.5 }, { 0.5, -0.5, -0.5 },
+           { 0.5, 0.5, -0.5 }, { -0.5, 0.5, -0.5 } })
+    {
+      points->InsertNextPoint(p.data());
+    }
+    vtkNew<vtkCellArray> cells;
+    for (vtkIdType i = 0; i < 4; ++i)
+    {
+      const vtkIdType ids[2] = { i, (i + 1) % 4 };
+      cells->InsertNextCell(2, ids);
+    }
+    vtkNew<vtkPolyData> lines;
+    lines->SetPoints(points);
+    lines->SetLines(cells);
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(cube);
+    remesher->SetFeatureEdgesData(lines);
+    remesher->SetRelativeEdgeLength(0.08);
+    remesher->DetectRidgesOff();
+    remesher->SetMeasureFidelity(false);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_EQ(result.Count("RidgeEdges"), 0);
+    EXPECT_EQ(result.Count("UserEdges"), 4);
+    EXPECT_EQ(result.Count("NumberOfPatches"), 2);
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  }
+  {
+    // Without merging, the cube's 24 points (4 per face) stay apart: six
+    // open faces, each its own component.
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(cube);
+    remesher->SetRelativeEdgeLength(0.08);
+    remesher->MergePointsOff();
+    remesher->SetMeasureFidelity(false);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_EQ(result.Count("MergedPoints"), 0);
+    EXPECT_EQ(result.Count("Components"), 6);
+  }
 }
 
 TEST(DiscreteSurfaceRemesher, PatchesMeshedSideBySideGiveTheSameMeshForAnyThreadCount)
@@ -454,6 +521,11 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
   EXPECT_EQ(remesher->GetSizeGradation(), 0.3);
   remesher->SetSizeGradation(10.0); // clamped
   EXPECT_EQ(remesher->GetSizeGradation(), 2.0);
+  EXPECT_TRUE(remesher->GetDetectRidges());
+  EXPECT_TRUE(remesher->GetMergePoints());
+  EXPECT_TRUE(remesher->GetRepairOrientation());
+  remesher->SetRelativeMergeTolerance(1.0); // clamped
+  EXPECT_EQ(remesher->GetRelativeMergeTolerance(), 0.01);
   std::ostringstream text;
   remesher->Print(text);
   for (const char* name : { "TargetEdgeLength",
@@ -469,7 +541,11 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
          "GenerateHostFaceIds",
          "AdaptiveSize",
          "CurvatureAngle",
-         "SizeGradation" })
+         "SizeGradation",
+         "DetectRidges",
+         "MergePoints",
+         "RelativeMergeTolerance",
+         "RepairOrientation" })
   {
     EXPECT_NE(text.str().find(name), std::string::npos) << name;
   }

@@ -666,6 +666,25 @@ class Suite:
             raise Failure("mean quality %.3f < 0.9 on a cube" % quality["mean_quality"])
         return "%d triangles, mean quality %.3f" % (triangle_count(data), quality["mean_quality"])
 
+    def remesh_preparation_options(self):
+        """--no-ridges, --no-merge and --no-orientation-repair reach the remesher
+        too (they were taken and ignored without --features-only): the cube
+        without ridges is one patch without lines."""
+        output = self.path("out_remesh_no_ridges.vtp")
+        report = self.path("report_remesh_no_ridges.json")
+        result = self.tool.run(self.valid_vtp(), output, "--relative-edge-length", "0.1",
+                               "--no-ridges", "--no-orientation-repair", "--report", report)
+        require_no_crash(result)
+        if result.returncode != 0:
+            raise Failure("remeshing with --no-ridges failed: " + result.describe())
+        require_valid_output(output)
+        with open(report) as handle:
+            features = json.load(handle).get("features", {})
+        if features.get("ridge_edges") != 0 or features.get("lines") != 0 or features.get("patches") != 1:
+            raise Failure("--no-ridges ignored by the remesher: %r" % features)
+        return "ridges %d, lines %d, patches %d" % (features["ridge_edges"], features["lines"],
+                                                  features["patches"])
+
     def recovery_modes(self):
         """Every --recovery mode remeshes the cube; the report names the mode and
         has a distance section, and a cube stays a cube (flat faces stay flat,
@@ -829,6 +848,7 @@ class Suite:
 
         self.case("options.remesh", self.remesh)
         self.case("options.recovery-modes", self.recovery_modes)
+        self.case("options.remesh-preparation", self.remesh_preparation_options)
         self.case("options.region-array-missing", self.missing_region_array)
         refusals = [
             ("output-folder-missing", ["{IN}", "{WORK}/no/such/folder/out.vtp", "--features-only"]),
