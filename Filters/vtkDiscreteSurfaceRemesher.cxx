@@ -403,7 +403,11 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   const long meshEuler = EulerCharacteristic(triangles);
   if (hostEuler != meshEuler)
   {
-    const vtkIdType hostCrowded = CrowdedEdges(host.Triangles);
+    vtkIdType hostCrowded = 0;
+    for (vtkIdType e = 0; e < host.GetNumberOfEdges(); ++e)
+    {
+      hostCrowded += host.EdgeFaces.GetRowSize(e) > 2 ? 1 : 0;
+    }
     const vtkIdType meshCrowded = CrowdedEdges(triangles);
     if (meshCrowded > hostCrowded)
     {

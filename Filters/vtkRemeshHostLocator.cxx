@@ -57,9 +57,8 @@ const double* vtkRemeshHostLocator::FaceNormal(vtkIdType face) const
 }
 
 //------------------------------------------------------------------------------
-double vtkRemeshHostLocator::Facing(vtkIdType face,
-  const double bary[3],
-  const double direction[3]) const
+vtkIdType vtkRemeshHostLocator::FacesHolding(
+  vtkIdType face, const double bary[3], const vtkIdType*& faces) const
 {
   const double tiny = 1e-9;
   int zeros = 0, zero = -1, one = -1;
@@ -75,22 +74,31 @@ double vtkRemeshHostLocator::Facing(vtkIdType face,
       one = k;
     }
   }
-  double best = Dot(this->Host.GetFaceNormal(face), direction);
-  const vtkIdType* faces = nullptr;
-  vtkIdType count = 0;
+  faces = nullptr;
   if (zeros == 1)
   {
     // On the edge of the other two corners (edge k joins corners k, k + 1).
     const vtkIdType edge = this->Host.FaceEdges[3 * face + (zero + 1) % 3];
     faces = this->Host.EdgeFaces.GetRow(edge);
-    count = this->Host.EdgeFaces.GetRowSize(edge);
+    return this->Host.EdgeFaces.GetRowSize(edge);
   }
-  else if (zeros == 2)
+  if (zeros == 2)
   {
     const vtkIdType vertex = this->Host.Triangles[3 * face + one];
     faces = this->Host.VertexFaces.GetRow(vertex);
-    count = this->Host.VertexFaces.GetRowSize(vertex);
+    return this->Host.VertexFaces.GetRowSize(vertex);
   }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkRemeshHostLocator::Facing(vtkIdType face,
+  const double bary[3],
+  const double direction[3]) const
+{
+  double best = Dot(this->Host.GetFaceNormal(face), direction);
+  const vtkIdType* faces;
+  const vtkIdType count = this->FacesHolding(face, bary, faces);
   for (vtkIdType i = 0; i < count; ++i)
   {
     if (this->FacePatch[faces[i]] == this->Patch)
@@ -108,34 +116,8 @@ bool vtkRemeshHostLocator::NearerOtherPatch(const double x[3], const vtkRemeshHo
   {
     return false;
   }
-  const double tiny = 1e-9;
-  int zeros = 0, zero = -1, one = -1;
-  for (int k = 0; k < 3; ++k)
-  {
-    if (at.Bary[k] < tiny)
-    {
-      ++zeros;
-      zero = k;
-    }
-    else
-    {
-      one = k;
-    }
-  }
-  const vtkIdType* faces = nullptr;
-  vtkIdType count = 0;
-  if (zeros == 1)
-  {
-    const vtkIdType edge = this->Host.FaceEdges[3 * at.Face + (zero + 1) % 3];
-    faces = this->Host.EdgeFaces.GetRow(edge);
-    count = this->Host.EdgeFaces.GetRowSize(edge);
-  }
-  else if (zeros == 2)
-  {
-    const vtkIdType vertex = this->Host.Triangles[3 * at.Face + one];
-    faces = this->Host.VertexFaces.GetRow(vertex);
-    count = this->Host.VertexFaces.GetRowSize(vertex);
-  }
+  const vtkIdType* faces;
+  const vtkIdType count = this->FacesHolding(at.Face, at.Bary, faces);
   for (vtkIdType i = 0; i < count; ++i)
   {
     const vtkIdType face = faces[i];

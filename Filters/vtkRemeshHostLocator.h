@@ -122,6 +122,10 @@ public:
   const std::vector<vtkIdType>& GetFaces() const { return this->Faces; }
 
 private:
+  /// The host faces round the point at `bary` of `face` when it lies on an
+  /// edge (the edge's faces) or at a vertex (the vertex's), of any patch, in
+  /// `faces`; returns their count, 0 (and null) inside the face.
+  vtkIdType FacesHolding(vtkIdType face, const double bary[3], const vtkIdType*& faces) const;
   bool Walk(const double x[3], vtkIdType start, vtkRemeshHostPoint& result) const;
   void BuildOctree();
 

@@ -206,6 +206,24 @@ vtkIdType HostIntersectingPairs(const vtkRemeshHostSurface& host,
     [&](vtkIdType vertex) { return host.GetPoint(vertex); });
 }
 
+// Whether a triangle from `first` on has an edge in `taken` (chords of the
+// patches merged before: keys of line points only, so new points, numbered
+// from the line points on, never match).
+bool TakesAny(const std::vector<vtkIdType>& triangles,
+  std::size_t first,
+  const vtkRemeshEdgeSet& taken)
+{
+  for (std::size_t k = 3 * first; k < triangles.size(); ++k)
+  {
+    const vtkIdType next = triangles[k % 3 == 2 ? k - 2 : k + 1];
+    if (taken.Contains(vtkRemeshEdgeSet::UndirectedKey(triangles[k], next)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the
 // host: the advancing front, meshed again
 // with a slightly different interior size and first-try angle when it cannot
@@ -257,20 +275,14 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // cross: such a mesh is refused like a front that cannot close, unless
   // the patch's host faces intersect already (the mesh follows them).
   int hostIntersects = -1; // not known yet
-  // The first such mesh, kept as the last resort.
-  struct
+  // Last resorts: the first such mesh (`crossed`), and the first mesh from
+  // the host faces refused for a chord of a patch meshed before (`collided`).
+  struct Kept
   {
-    vtkIdType Pairs = 0;
+    vtkIdType Pairs = 0; ///< of intersecting triangles
     vtkRemeshMeshPoints Points;
     std::vector<vtkIdType> Triangles;
-  } crossed;
-  // The first mesh from the host faces refused for an edge of a patch meshed
-  // before, kept as the last resort.
-  struct
-  {
-    vtkRemeshMeshPoints Points;
-    std::vector<vtkIdType> Triangles;
-  } collided;
+  } crossed, collided;
   auto crosses = [&](vtkRemeshStatus& result)
   {
     if (!result.Ok)
@@ -371,26 +383,6 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       "); one with " + std::to_string(crossed.Pairs) + " pair(s) of intersecting triangles is kept";
     return vtkRemeshStatus{};
   };
-  // A mesh made from the host faces does not see the chords that the
-  // patches meshed before took: where the two sheets of a flattened part
-  // meet (x43's fin tips with feature angle 20), it took the chord the other
-  // sheet had, and four triangles met on it.
-  auto takesTaken = [&]()
-  {
-    for (std::size_t t = first; t < triangles.size() / 3; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint64_t key =
-          vtkRemeshEdgeSet::UndirectedKey(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3]);
-        if (taken.Contains(key))
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  };
   auto local = [&]()
   {
     restart();
@@ -399,7 +391,11 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     remesher.ExpectedEulerCharacteristic = euler;
     vtkRemeshStatus result = remesher.Execute(
       locator, host, features, patches, linePoints, size, front, points, triangles, localCounts);
-    if (result.Ok && takesTaken())
+    // It does not see the chords that the patches meshed before took: where
+    // the two sheets of a flattened part meet (x43's fin tips with feature
+    // angle 20), it took the chord the other sheet had, and four triangles
+    // met on it.
+    if (result.Ok && TakesAny(triangles, first, taken))
     {
       if (collided.Triangles.empty())
       {
@@ -534,17 +530,15 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     advanced.Message + "; meshing it from its host faces failed too: " + kept.Message);
 }
 
-// Calls `visit` with the key of every edge of the triangles from `first` on
-// that joins two line points or corners (the ids below `linePointCount`)
-// and is no line edge: the chords of a patch, which no other patch may take
-// (vtkRemeshAdvancingFront::TakenEdges). Stops at the first `visit` that
-// returns true, and returns whether one did.
-template <typename Visit>
-bool ForChords(const std::vector<vtkIdType>& triangles,
+// Adds to `taken` every edge of the triangles from `first` on that joins two
+// line points or corners (the ids below `linePointCount`) and is no line
+// edge: the chords of a patch, which no other patch may take
+// (vtkRemeshAdvancingFront::TakenEdges).
+void TakeChords(const std::vector<vtkIdType>& triangles,
   std::size_t first,
   vtkIdType linePointCount,
   const vtkRemeshEdgeSet& lineEdges,
-  Visit&& visit)
+  vtkRemeshEdgeSet& taken)
 {
   for (std::size_t t = first; t < triangles.size() / 3; ++t)
   {
@@ -556,13 +550,12 @@ bool ForChords(const std::vector<vtkIdType>& triangles,
         continue;
       }
       const std::uint64_t key = vtkRemeshEdgeSet::UndirectedKey(a, b);
-      if (!lineEdges.Contains(key) && visit(key))
+      if (!lineEdges.Contains(key))
       {
-        return true;
+        taken.Insert(key);
       }
     }
   }
-  return false;
 }
 
 // The batches and the merge (see the header).
@@ -682,9 +675,7 @@ struct PatchMeshing
         // there): the one patch of a surface, a patch that failed on its own
         // (it may not, seeing what the patches before it took) or took an
         // edge that one of them took.
-        const bool here = alone || !mesh.Result.Ok ||
-          ForChords(mesh.Triangles, 0, linePointCount, lineEdges,
-            [&](std::uint64_t chord) { return taken.Contains(chord); });
+        const bool here = alone || !mesh.Result.Ok || TakesAny(mesh.Triangles, 0, taken);
         if (here)
         {
           mesh = Mesh();
@@ -719,12 +710,7 @@ struct PatchMeshing
           Merge(mesh, linePointCount, points, triangles);
         }
         trianglePatch.resize(triangles.size() / 3, patch);
-        ForChords(triangles, first, linePointCount, lineEdges,
-          [&](std::uint64_t chord)
-          {
-            taken.Insert(chord);
-            return false;
-          });
+        TakeChords(triangles, first, linePointCount, lineEdges, taken);
         mesh = Mesh(); // its memory back
       }
       if (alone)

@@ -24,8 +24,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
-
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -136,14 +136,18 @@ TEST(DiscreteSurfaceRemesher, ThePreparationSettingsAndUserLinesReachTheFeatures
   // port 1 were settings of vtkSurfaceFeatureRecovery only: surface-remesh
   // took --no-ridges and --feature-edges and the remesher ignored them.
   auto cube = RemeshTestShapes::Cube();
+  auto remesh = [&](const std::function<void(vtkDiscreteSurfaceRemesher*)>& configure)
   {
-    // No ridges: the closed cube is one patch without lines.
     vtkNew<vtkDiscreteSurfaceRemesher> remesher;
     remesher->SetInputData(cube);
     remesher->SetRelativeEdgeLength(0.08);
-    remesher->DetectRidgesOff();
     remesher->SetMeasureFidelity(false);
-    const auto result = RemeshTestChecks::Update(remesher);
+    configure(remesher);
+    return RemeshTestChecks::Update(remesher);
+  };
+  {
+    // No ridges: the closed cube is one patch without lines.
+    const auto result = remesh([](vtkDiscreteSurfaceRemesher* r) { r->DetectRidgesOff(); });
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_EQ(result.Count("RidgeEdges"), 0);
     EXPECT_EQ(result.Count("NumberOfLines"), 0);
@@ -167,13 +171,12 @@ TEST(DiscreteSurfaceRemesher, ThePreparationSettingsAndUserLinesReachTheFeatures
     vtkNew<vtkPolyData> lines;
     lines->SetPoints(points);
     lines->SetLines(cells);
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(cube);
-    remesher->SetFeatureEdgesData(lines);
-    remesher->SetRelativeEdgeLength(0.08);
-    remesher->DetectRidgesOff();
-    remesher->SetMeasureFidelity(false);
-    const auto result = RemeshTestChecks::Update(remesher);
+    const auto result = remesh(
+      [&](vtkDiscreteSurfaceRemesher* r)
+      {
+        r->SetFeatureEdgesData(lines);
+        r->DetectRidgesOff();
+      });
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_EQ(result.Count("RidgeEdges"), 0);
     EXPECT_EQ(result.Count("UserEdges"), 4);
@@ -183,12 +186,7 @@ TEST(DiscreteSurfaceRemesher, ThePreparationSettingsAndUserLinesReachTheFeatures
   {
     // Without merging, the cube's 24 points (4 per face) stay apart: six
     // open faces, each its own component.
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(cube);
-    remesher->SetRelativeEdgeLength(0.08);
-    remesher->MergePointsOff();
-    remesher->SetMeasureFidelity(false);
-    const auto result = RemeshTestChecks::Update(remesher);
+    const auto result = remesh([](vtkDiscreteSurfaceRemesher* r) { r->MergePointsOff(); });
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_EQ(result.Count("MergedPoints"), 0);
     EXPECT_EQ(result.Count("Components"), 6);

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -126,6 +127,19 @@ RemeshTestChecks::Run RemeshAt(
   remesher->SetRelativeEdgeLength(relative);
   remesher->SetAdaptiveSize(adaptive);
   remesher->SetMeasureFidelity(fidelity);
+  return RemeshTestChecks::Update(remesher);
+}
+
+// As RemeshAt (uniform size, no fidelity), with `configure` setting more.
+RemeshTestChecks::Run RemeshWith(vtkPolyData* input,
+  double relative,
+  const std::function<void(vtkDiscreteSurfaceRemesher*)>& configure)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRelativeEdgeLength(relative);
+  remesher->SetMeasureFidelity(false);
+  configure(remesher);
   return RemeshTestChecks::Update(remesher);
 }
 }
@@ -239,12 +253,8 @@ TEST(SharedData, NoPatchTakesAnEdgeOfAnotherPatchsLine)
   {
     return; // skipped or failed
   }
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(input);
-  remesher->SetRelativeEdgeLength(0.02);
-  remesher->SetDanglingLineLength(1.0);
-  remesher->SetMeasureFidelity(false);
-  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetDanglingLineLength(1.0); });
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
@@ -271,12 +281,8 @@ TEST(SharedData, TheTwoSheetsOfAFlattenedPartDoNotOverlap)
   }
   for (const double angle : { 20.0, 45.0 })
   {
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(input);
-    remesher->SetRelativeEdgeLength(0.02);
-    remesher->SetFeatureAngle(angle);
-    remesher->SetMeasureFidelity(false);
-    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    const RemeshTestChecks::Run result =
+      RemeshWith(input, 0.02, [&](vtkDiscreteSurfaceRemesher* r) { r->SetFeatureAngle(angle); });
     ASSERT_EQ(result.Errors, 0) << angle << ": " << result.Message;
     EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << angle;
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh)) << angle;
@@ -300,12 +306,8 @@ TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
   {
     return; // skipped or failed
   }
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(input);
-  remesher->SetRelativeEdgeLength(0.01);
-  remesher->SetDanglingLineLength(0.0);
-  remesher->SetMeasureFidelity(false);
-  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.01, [](vtkDiscreteSurfaceRemesher* r) { r->SetDanglingLineLength(0.0); });
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_GE(result.Count("IntersectingPatchMeshes"), 1.0); // measured 2
   std::set<vtkIdType> named;
