@@ -10,6 +10,8 @@
  *      (else the longest), so that the loop encloses area: a fin triangle
  *      on a non-manifold edge has two lines between the same two corners,
  *      and splitting the straight one would give a front of zero area;
+ *      and of lines of one segment between the same two corners all but
+ *      the straightest take an inner point (else they are one chord);
  *   2. points: corners once, then the inner points of every line at equal
  *      steps of the integral of 1/h, each on a host edge with its parameter;
  *      a line split only to open its loop takes its one inner point at its
@@ -23,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace
 {
@@ -225,6 +228,53 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
           opened[line] = segments[line] == 2 && bentMost > 0.0;
         }
       }
+    }
+  }
+
+  // Two lines of one segment between the same two corners would be the same
+  // chord: where they bound one patch on both sides of a face that is not
+  // its own (a scan's one-face hole between two ridge corners, which the
+  // patch's loop passes round on its way), that patch's boundary would run
+  // twice along one edge. All but the straightest of them take an inner
+  // point, at their host vertex farthest from the chord.
+  {
+    std::vector<std::pair<std::pair<vtkIdType, vtkIdType>, std::size_t>> single;
+    for (std::size_t l = 0; l < numberOfLines; ++l)
+    {
+      const auto& vertices = features.Lines[l].Vertices;
+      if (segments[l] == 1 && !features.Lines[l].Closed)
+      {
+        single.push_back({ std::minmax(vertices.front(), vertices.back()), l });
+      }
+    }
+    std::sort(single.begin(), single.end());
+    for (std::size_t i = 0; i < single.size();)
+    {
+      std::size_t j = i;
+      std::size_t straightest = single[i].second;
+      double least = VTK_DOUBLE_MAX;
+      for (; j < single.size() && single[j].first == single[i].first; ++j)
+      {
+        double deviation;
+        FarthestFromChord(host, features.Lines[single[j].second].Vertices, deviation);
+        if (deviation < least)
+        {
+          least = deviation;
+          straightest = single[j].second;
+        }
+      }
+      for (std::size_t k = i; k < j && j - i > 1; ++k)
+      {
+        const std::size_t line = single[k].second;
+        double deviation;
+        FarthestFromChord(host, features.Lines[line].Vertices, deviation);
+        if (line != straightest && deviation > 0.0)
+        {
+          segments[line] = 2;
+          opened[line] = 1;
+        }
+      }
+      i = j;
     }
   }
 

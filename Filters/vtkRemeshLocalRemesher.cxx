@@ -247,6 +247,60 @@ public:
     return p;
   }
 
+  /// A neighbour of both v and w on no triangle of edge v-w (which a
+  /// collapse of v into w would join to w twice), or -1.
+  int OutsideLink(int v, int w)
+  {
+    std::vector<int> around, nv, nw;
+    this->EdgeTriangles(v, w, around);
+    this->Neighbours(v, nv);
+    this->Neighbours(w, nw);
+    for (int u : nv)
+    {
+      if (u == w || std::find(nw.begin(), nw.end(), u) == nw.end())
+      {
+        continue;
+      }
+      bool opposite = false;
+      for (int t : around)
+      {
+        opposite = opposite || Has(this->T[t], u);
+      }
+      if (!opposite)
+      {
+        return u;
+      }
+    }
+    return -1;
+  }
+
+  /// The far edge of a triangle of v (not on edge v-w) that turns over or
+  /// degenerates when v is put at w's place, or {-1, -1}.
+  std::array<int, 2> FlippedBy(int v, int w) const
+  {
+    for (int t : this->V[v].Triangles)
+    {
+      const auto& tri = this->T[t];
+      if (Has(tri, w))
+      {
+        continue;
+      }
+      int k = 0;
+      Vec x[3];
+      for (int j = 0; j < 3; ++j)
+      {
+        k = tri[j] == v ? j : k;
+        x[j] = tri[j] == v ? this->V[w].X : this->V[tri[j]].X;
+      }
+      const Vec after = (x[1] - x[0]).Cross(x[2] - x[0]);
+      if (!(after.Norm() > this->Tiny) || !(after.Dot(this->NormalOf(t)) > 0.0))
+      {
+        return { { tri[(k + 1) % 3], tri[(k + 2) % 3] } };
+      }
+    }
+    return { { -1, -1 } };
+  }
+
   /// Vertex v merged into w (which keeps its place): the triangles on edge
   /// v-w go, the others of v take w. Refused unless the link condition holds
   /// (the neighbours common to v and w are exactly the far corners of the
@@ -350,8 +404,9 @@ public:
   }
 
   /// Swaps edge a-b of triangles (a, b, x) and (b, a, y) for x-y when that
-  /// makes the smallest angle of the pair larger.
-  bool Swap(int a, int b, double minimumCosine)
+  /// makes the smallest angle of the pair larger (or, `anyGain`, whenever
+  /// the new triangles are acceptable).
+  bool Swap(int a, int b, double minimumCosine, bool anyGain = false)
   {
     std::vector<int> around;
     this->EdgeTriangles(a, b, around);
@@ -402,7 +457,7 @@ public:
     }
     const double before = std::min(SmallestAngle(xa, xb, xx), SmallestAngle(xb, xa, xy));
     const double after = std::min(SmallestAngle(xa, xy, xx), SmallestAngle(xy, xb, xx));
-    if (!(after > before + 1e-3))
+    if (!anyGain && !(after > before + 1e-3))
     {
       return false;
     }
@@ -623,13 +678,14 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       }
     }
   };
-  for (int pass = 0; pass < 8; ++pass)
+  for (int pass = 0; pass < 12; ++pass)
   {
     // First no triangle may come to face the smooth normal worse than the
     // worst it replaces (turns that add up to a fold are refused); in the
-    // last passes only folds count: the boundary must conform whatever the
-    // shape.
+    // later passes only folds count: the boundary must conform whatever the
+    // shape; in the last ones what blocks a collapse is swapped away first.
     const double facing = pass < 4 ? 0.0 : -1.0;
+    const bool unblock = pass >= 8;
     int left = 0;
     for (std::size_t v = 0; v < mesh.V.size(); ++v)
     {
@@ -648,14 +704,46 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
         }
       }
       std::sort(along.begin(), along.end());
+      // Unblocking: what blocks a collapse is swapped away first: a
+      // neighbour common to v and its line neighbour w but on no triangle
+      // of v-w (the link condition: an inner edge joins the two line points
+      // on either side of v) by swapping one of its edges, a triangle of v
+      // that would turn over by swapping its far edge.
       auto into = [&]()
       {
         for (const auto& candidate : along)
         {
-          if (mesh.Collapse(static_cast<int>(v), candidate.second, facing, VTK_DOUBLE_MAX))
+          const int w = candidate.second;
+          for (int attempt = 0; attempt < 6; ++attempt)
           {
-            ++counts.Collapses;
-            return true;
+            if (mesh.Collapse(static_cast<int>(v), w, facing, VTK_DOUBLE_MAX))
+            {
+              ++counts.Collapses;
+              return true;
+            }
+            if (!unblock)
+            {
+              break;
+            }
+            const int u = mesh.OutsideLink(static_cast<int>(v), w);
+            if (u >= 0)
+            {
+              if (!(mesh.Swap(static_cast<int>(v), u, facing, true) || mesh.Swap(u, w, facing, true)))
+              {
+                break;
+              }
+            }
+            else
+            {
+              // A triangle of v that would flip with v at w: its far edge
+              // is swapped (v's star grows round what blocks w).
+              const std::array<int, 2> far = mesh.FlippedBy(static_cast<int>(v), w);
+              if (far[0] < 0 || !mesh.Swap(far[0], far[1], facing, true))
+              {
+                break;
+              }
+            }
+            ++counts.Swaps;
           }
         }
         return false;

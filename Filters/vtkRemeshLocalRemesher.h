@@ -12,7 +12,9 @@
  *   1. the line points are inserted on the host edges of the patch's lines
  *      (edge splits), and every other host vertex on those lines is collapsed
  *      into a neighbouring line point along its line, so that the boundary is
- *      exactly the discretised loops that the neighbouring patches share;
+ *      exactly the discretised loops that the neighbouring patches share
+ *      (where no collapse keeps the link condition and the orientation, the
+ *      edges that block it are swapped away first, in the last passes);
  *   2. rounds of isotropic remeshing (after Botsch and Kobbelt, "A remeshing
  *      approach to multiresolution modeling", 2004): interior edges longer
  *      than 4/3 h are split, shorter than 4/5 h collapsed, swapped to the

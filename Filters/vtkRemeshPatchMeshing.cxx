@@ -353,6 +353,13 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       {
         crosses(result);
       }
+      if (result.Ok && triangles.size() == 3 * first)
+      {
+        // Every side met its reverse (a boundary that runs out and back
+        // along the same points, on a defective input): a patch of host
+        // faces would silently be missing from the output.
+        result = { false, "its front closed without a triangle" };
+      }
       if (result.Ok || stopped)
       {
         break;

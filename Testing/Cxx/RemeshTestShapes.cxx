@@ -312,6 +312,40 @@ vtkSmartPointer<vtkPolyData> Fold(double angle)
     { { 0, 2, 3 }, { 0, 3, 1 }, { 0, 1, 5 }, { 0, 5, 4 } });
 }
 
+vtkSmartPointer<vtkPolyData> RoofWithSliverHole()
+{
+  std::vector<double> coordinates;
+  for (int j = 0; j <= 4; ++j)
+  {
+    for (int i = 0; i <= 4; ++i)
+    {
+      const double y = j - 2.0;
+      coordinates.insert(coordinates.end(), { static_cast<double>(i), y, -std::abs(y) });
+    }
+  }
+  const vtkIdType v = 25; // the sliver's third point, near the ridge
+  coordinates.insert(coordinates.end(), { 1.5, 0.05, -0.05 });
+  auto id = [](int i, int j) { return static_cast<vtkIdType>(5 * j + i); };
+  std::vector<std::vector<vtkIdType>> faces;
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i == 1 && j == 2)
+      {
+        // (1, 0) (2, 0) (2, 1) (1, 1) round v, without the face (1, 0) (2, 0) v.
+        faces.push_back({ id(1, 2), v, id(1, 3) });
+        faces.push_back({ v, id(2, 2), id(2, 3) });
+        faces.push_back({ v, id(2, 3), id(1, 3) });
+        continue;
+      }
+      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      faces.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> LShape()
 {
   // L profile in z = 0 (counter-clockwise seen from +z), extruded to z = 1.

@@ -62,6 +62,13 @@ vtkSmartPointer<vtkPolyData> CreasedPlate();
 /// triangles from end to end (every face a sliver when length >> 2 pi / n),
 /// as in some exported wing and duct surfaces.
 vtkSmartPointer<vtkPolyData> SliverTube(int n = 24, double length = 8.0);
+/// Open roof z = -|y| over [0, 4] x [-2, 2] (a 90 degree ridge along y = 0,
+/// unit squares split into two triangles) with a hole of one sliver face
+/// at the ridge: the face (1, 0), (2, 0), (1.5, 0.05) is missing, so the
+/// hole's boundary is the ridge edge between two corners and a nearly
+/// straight path of two edges between the same two corners (a scan's
+/// one-face hole beside a ridge).
+vtkSmartPointer<vtkPolyData> RoofWithSliverHole();
 /// L-shaped prism (closed, 8 side faces + 2 caps, triangulated as fans).
 vtkSmartPointer<vtkPolyData> LShape();
 /// Two tetrahedra that touch at one vertex only.

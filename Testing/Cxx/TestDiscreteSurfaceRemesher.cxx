@@ -446,6 +446,41 @@ TEST(DiscreteSurfaceRemesher, OpenSquareKeepsItsBoundary)
   EXPECT_GT(RemeshTestChecks::CountBoundaryEdges(result.Mesh), 4);
 }
 
+TEST(DiscreteSurfaceRemesher, AOneFaceHoleBetweenTwoCornersStaysOpen)
+{
+  // The hole's ridge edge and its two-edge path are lines of one segment
+  // between the same two corners: the path must keep a point, or the two
+  // patches beside it both take the one chord and close the hole.
+  auto roof = RemeshTestShapes::RoofWithSliverHole();
+  const auto result = Remesh(roof, 1.0 / std::sqrt(36.0));
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), EulerCharacteristic(roof));
+  // The hole's three points bound it in the output too.
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    result.Mesh->GetCellPoints(c, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      ++uses[{ std::min(ids[k], ids[(k + 1) % n]), std::max(ids[k], ids[(k + 1) % n]) }];
+    }
+  }
+  int holeEdges = 0;
+  for (const auto& use : uses)
+  {
+    const double* a = result.Mesh->GetPoint(use.first.first);
+    const double* b = result.Mesh->GetPoint(use.first.second);
+    const bool nearHole = std::abs(a[1]) < 0.1 && std::abs(b[1]) < 0.1 && a[0] > 0.9 &&
+      a[0] < 2.1 && b[0] > 0.9 && b[0] < 2.1;
+    holeEdges += (use.second == 1 && nearHole) ? 1 : 0;
+  }
+  EXPECT_EQ(holeEdges, 3);
+}
+
 TEST(DiscreteSurfaceRemesher, ReproducesALinearPointFieldAndCarriesCellData)
 {
   auto cube = RemeshTestShapes::Cube();

@@ -345,3 +345,34 @@ TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
     }
   }
 }
+
+TEST(SharedData, EveryPatchOfTheDefectiveTrumpetIsMeshed)
+{
+  // defects/trumpet_vtk.obj at h = diagonal/50 (overlapping, self-
+  // intersecting parts) gave an error and an empty output: a small patch
+  // whose front fails had a host vertex on one of its lines whose two line
+  // points an inner edge joined already, so no collapse of it into a line
+  // point kept the link condition and the orientation. The local remesher
+  // now swaps what blocks the collapse away first. Then one patch came out
+  // without a single triangle and no message: its front's sides all met
+  // their reverses. Such a front is now refused like one that cannot close.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("defects/trumpet_vtk.obj", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  ASSERT_GT(result.Mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(result.Mesh->GetNumberOfPolys(), result.Mesh->GetNumberOfCells());
+  // Every patch of the input is in the output.
+  vtkDataArray* patchIds = result.Mesh->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patchIds, nullptr);
+  std::set<vtkIdType> patches;
+  for (vtkIdType cell = 0; cell < result.Mesh->GetNumberOfCells(); ++cell)
+  {
+    patches.insert(static_cast<vtkIdType>(patchIds->GetTuple1(cell)));
+  }
+  EXPECT_EQ(static_cast<double>(patches.size()), result.Count("NumberOfPatches"));
+}
