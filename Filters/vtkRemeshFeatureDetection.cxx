@@ -63,6 +63,13 @@ struct ClassifyEdges
         {
           kind = vtkRemeshEdgeKind::User;
         }
+        else if (!this->Host.EdgeConsistent[e] && this->Host.OrientationRepaired)
+        {
+          // Where the orientation repair could not make the two faces agree
+          // (a non-orientable part): a line, so that every patch is
+          // orientable (the front cannot mesh one that is not).
+          kind = vtkRemeshEdgeKind::Ridge;
+        }
         else if (this->Options.DetectRidges &&
                  (this->Options.SuppressedRidges.empty() || !this->Options.SuppressedRidges[e]))
         {

@@ -254,6 +254,7 @@ vtkRemeshHostSurface vtkRemeshHostSurface::Build(std::vector<double>&& points,
   // 4. Orientation, only where some manifold edge is wound the same way twice.
   const vtkIdType numberOfEdges = host.GetNumberOfEdges();
   host.FaceFlipped.assign(numberOfFaces, 0);
+  host.OrientationRepaired = options.RepairOrientation;
   if (options.RepairOrientation && host.InconsistentEdges > 0)
   {
     vtkIdType components = 0;

@@ -51,6 +51,7 @@ public:
   vtkIdType InconsistentEdges = 0;  ///< manifold edges wound the same way, as read
   vtkIdType ReorientedFaces = 0;    ///< faces flipped by orientation repair
   vtkIdType NonOrientableEdges = 0; ///< still inconsistent after repair
+  bool OrientationRepaired = false; ///< built with Options::RepairOrientation
 
   /// Options of Build().
   struct Options

@@ -254,6 +254,27 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   bool stopped = false;
   const vtkRemeshStatus aborted{ false, "aborted" };
   const vtkIdType patch = locator.GetPatch();
+  // A line inside the patch along which its faces disagree in orientation
+  // (the seam the orientation repair left on a Moebius-like part): the
+  // patch is not orientable, and no mesh of it can be.
+  vtkIdType seams = 0;
+  for (const auto& loop : patches.Loops[patch])
+  {
+    for (const auto& use : loop)
+    {
+      const auto& line = features.Lines[use.Line];
+      for (std::size_t k = 0; line.Internal && k < line.Edges.size(); ++k)
+      {
+        seams += host.EdgeFaces.GetRowSize(line.Edges[k]) == 2 && !host.EdgeConsistent[line.Edges[k]];
+      }
+    }
+  }
+  if (seams > 0)
+  {
+    return { false,
+      "it is not orientable (a Moebius-like part: its faces disagree in orientation across " +
+        std::to_string(seams / 2) + " edge(s) inside it whatever the orientation)" };
+  }
   const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
   // The edges of this patch's own lines, inner lines given up included: of
   // all line edges, the only ones its triangles may use.

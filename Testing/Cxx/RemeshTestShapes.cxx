@@ -346,6 +346,35 @@ vtkSmartPointer<vtkPolyData> RoofWithSliverHole()
   return Make(coordinates, faces);
 }
 
+vtkSmartPointer<vtkPolyData> MoebiusStrip()
+{
+  const int nu = 48, nv = 4;
+  std::vector<double> coordinates;
+  for (int i = 0; i < nu; ++i)
+  {
+    const double u = 2.0 * M_PI * i / nu;
+    for (int j = 0; j <= nv; ++j)
+    {
+      const double v = -0.25 + 0.5 * j / nv;
+      const double r = 1.0 + v * std::cos(0.5 * u);
+      coordinates.insert(coordinates.end(), { r * std::cos(u), r * std::sin(u), v * std::sin(0.5 * u) });
+    }
+  }
+  // Column nu is column 0 turned over: row j there is row nv - j.
+  auto id = [&](int i, int j)
+  { return static_cast<vtkIdType>(i < nu ? (nv + 1) * i + j : nv - j); };
+  std::vector<std::vector<vtkIdType>> faces;
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      faces.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      faces.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> LShape()
 {
   // L profile in z = 0 (counter-clockwise seen from +z), extruded to z = 1.

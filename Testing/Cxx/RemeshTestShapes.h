@@ -69,6 +69,9 @@ vtkSmartPointer<vtkPolyData> SliverTube(int n = 24, double length = 8.0);
 /// straight path of two edges between the same two corners (a scan's
 /// one-face hole beside a ridge).
 vtkSmartPointer<vtkPolyData> RoofWithSliverHole();
+/// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
+/// triangles): no orientation makes every edge's two faces agree.
+vtkSmartPointer<vtkPolyData> MoebiusStrip();
 /// L-shaped prism (closed, 8 side faces + 2 caps, triangulated as fans).
 vtkSmartPointer<vtkPolyData> LShape();
 /// Two tetrahedra that touch at one vertex only.

@@ -481,6 +481,21 @@ TEST(DiscreteSurfaceRemesher, AOneFaceHoleBetweenTwoCornersStaysOpen)
   EXPECT_EQ(holeEdges, 3);
 }
 
+TEST(DiscreteSurfaceRemesher, AMoebiusStripGivesAnErrorThatSaysWhy)
+{
+  // No orientation of a Moebius strip makes every edge's two faces agree:
+  // the edges where the repair leaves them disagreeing are a line (so
+  // that parts they separate are meshed each on its own: the truck of
+  // defects/), here one inside the strip's only patch, which no mesh with
+  // one orientation can follow. The error says so (it said that the
+  // front's mesh leaves a fold or a hole).
+  auto strip = RemeshTestShapes::MoebiusStrip();
+  const auto result = Remesh(strip, 0.05);
+  EXPECT_GT(result.Errors, 0);
+  EXPECT_NE(result.Message.find("not orientable"), std::string::npos) << result.Message;
+  EXPECT_EQ(result.Mesh->GetNumberOfCells(), 0);
+}
+
 TEST(DiscreteSurfaceRemesher, ReproducesALinearPointFieldAndCarriesCellData)
 {
   auto cube = RemeshTestShapes::Cube();

@@ -376,3 +376,22 @@ TEST(SharedData, EveryPatchOfTheDefectiveTrumpetIsMeshed)
   }
   EXPECT_EQ(static_cast<double>(patches.size()), result.Count("NumberOfPatches"));
 }
+
+TEST(SharedData, TheNonOrientablePartsOfTheTruckAreMeshed)
+{
+  // defects/truck_libigl.obj: 63 manifold edges whose two faces disagree in
+  // orientation whatever the repair does. They are lines now, so that each
+  // patch is orientable; before, the front of a 966-face patch across them
+  // could not close and the whole surface failed (measured at d/50).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("defects/truck_libigl.obj", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("NonOrientableEdges"), 0.0);
+  EXPECT_GT(result.Mesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(result.Mesh->GetNumberOfPolys(), result.Mesh->GetNumberOfCells());
+}
