@@ -168,12 +168,7 @@ void vtkDiscreteSurfaceRemesher::SetFeatureEdgesData(vtkPolyData* lines)
 //------------------------------------------------------------------------------
 int vtkDiscreteSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return vtkRemeshFeatureStages::FillInputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -203,13 +198,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
   // 1. Feature recovery (§2): host, ridges, corners, lines, patches.
   vtkRemeshFeatureStages stages;
-  stages.FeatureAngle = this->FeatureAngle;
-  stages.CornerAngle = this->CornerAngle;
-  stages.DetectRidges = this->DetectRidges;
-  stages.MergePoints = this->MergePoints;
-  stages.RelativeMergeTolerance = this->RelativeMergeTolerance;
-  stages.RepairOrientation = this->RepairOrientation;
-  stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
+  stages.SetFrom(this);
   vtkPolyData* userLines = vtkPolyData::GetData(inputVector[1]);
   const vtkRemeshStatus status = stages.Execute(
     input, userLines, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });

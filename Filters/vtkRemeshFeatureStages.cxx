@@ -9,6 +9,7 @@
 #include "vtkRemeshFeatureStages.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPolyData.h"
@@ -238,6 +239,17 @@ vtkIdType vtkRemeshFeatureStages::SuppressSmallPatches(double area)
     this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
   }
   return dropped;
+}
+
+//------------------------------------------------------------------------------
+int vtkRemeshFeatureStages::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 #include <vector>     // for std::vector
 
 class vtkAlgorithm;
+class vtkInformation;
 class vtkObject;
 class vtkPolyData;
 
@@ -46,6 +47,24 @@ public:
   vtkRemeshSurfaceOutput::StageTimes Times;
   std::vector<std::string> Warnings;
   bool Aborted = false;
+
+  /// The settings above from a public filter that has them, under the same
+  /// names (vtkSurfaceFeatureRecovery, vtkDiscreteSurfaceRemesher).
+  template <typename Filter>
+  void SetFrom(Filter* filter)
+  {
+    this->FeatureAngle = filter->GetFeatureAngle();
+    this->CornerAngle = filter->GetCornerAngle();
+    this->DetectRidges = filter->GetDetectRidges();
+    this->MergePoints = filter->GetMergePoints();
+    this->RelativeMergeTolerance = filter->GetRelativeMergeTolerance();
+    this->RepairOrientation = filter->GetRepairOrientation();
+    this->RegionArrayName = filter->GetRegionArrayName() ? filter->GetRegionArrayName() : "";
+  }
+
+  /// The input ports of both public filters: 0 the surface, 1 optional
+  /// feature edges (line cells), both vtkPolyData.
+  static int FillInputPortInformation(int port, vtkInformation* info);
 
   /// Runs the stages. `progress(fraction)` is called between stages (0..1)
   /// and returns true to abort. A failed status names the problem.

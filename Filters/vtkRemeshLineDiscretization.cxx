@@ -175,9 +175,11 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
   // 1. Segment counts.
   std::vector<vtkIdType> segments(numberOfLines, 1);
   std::vector<double> lengths(numberOfLines, 0.0);
+  std::vector<double> bends(numberOfLines, 0.0); // farthest host vertex from the chord
   for (std::size_t l = 0; l < numberOfLines; ++l)
   {
     const auto& line = features.Lines[l];
+    FarthestFromChord(host, line.Vertices, bends[l]);
     double integral = 0.0;
     for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
     {
@@ -213,11 +215,9 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
           const vtkIdType line = loop[k].Line;
           total += segments[line];
           longest = lengths[line] > lengths[loop[longest].Line] ? k : longest;
-          double deviation;
-          FarthestFromChord(host, features.Lines[line].Vertices, deviation);
-          if (deviation > bentMost)
+          if (bends[line] > bentMost)
           {
-            bentMost = deviation;
+            bentMost = bends[line];
             bent = k;
           }
         }
@@ -248,33 +248,22 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       }
     }
     std::sort(single.begin(), single.end());
-    for (std::size_t i = 0; i < single.size();)
+    for (std::size_t i = 0, j = 0; i < single.size(); i = j)
     {
-      std::size_t j = i;
       std::size_t straightest = single[i].second;
-      double least = VTK_DOUBLE_MAX;
-      for (; j < single.size() && single[j].first == single[i].first; ++j)
+      for (j = i + 1; j < single.size() && single[j].first == single[i].first; ++j)
       {
-        double deviation;
-        FarthestFromChord(host, features.Lines[single[j].second].Vertices, deviation);
-        if (deviation < least)
-        {
-          least = deviation;
-          straightest = single[j].second;
-        }
+        straightest = bends[single[j].second] < bends[straightest] ? single[j].second : straightest;
       }
       for (std::size_t k = i; k < j && j - i > 1; ++k)
       {
         const std::size_t line = single[k].second;
-        double deviation;
-        FarthestFromChord(host, features.Lines[line].Vertices, deviation);
-        if (line != straightest && deviation > 0.0)
+        if (line != straightest && bends[line] > 0.0)
         {
           segments[line] = 2;
           opened[line] = 1;
         }
       }
-      i = j;
     }
   }
 

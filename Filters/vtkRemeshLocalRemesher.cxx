@@ -247,20 +247,23 @@ public:
     return p;
   }
 
-  /// A neighbour of both v and w on no triangle of edge v-w (which a
-  /// collapse of v into w would join to w twice), or -1.
-  int OutsideLink(int v, int w)
+  /// The link condition of a collapse along v-w, given the triangles on
+  /// v-w and the neighbours of v and of w: the first neighbour of both that
+  /// is on none of those triangles (a collapse would join it to w twice),
+  /// or -1; `common` counts the neighbours of both up to there.
+  int OutsideLink(const std::vector<int>& around,
+    const std::vector<int>& nv,
+    const std::vector<int>& nw,
+    int& common) const
   {
-    std::vector<int> around, nv, nw;
-    this->EdgeTriangles(v, w, around);
-    this->Neighbours(v, nv);
-    this->Neighbours(w, nw);
+    common = 0;
     for (int u : nv)
     {
-      if (u == w || std::find(nw.begin(), nw.end(), u) == nw.end())
+      if (std::find(nw.begin(), nw.end(), u) == nw.end())
       {
         continue;
       }
+      ++common;
       bool opposite = false;
       for (int t : around)
       {
@@ -272,6 +275,15 @@ public:
       }
     }
     return -1;
+  }
+  int OutsideLink(int v, int w)
+  {
+    std::vector<int> around, nv, nw;
+    this->EdgeTriangles(v, w, around);
+    this->Neighbours(v, nv);
+    this->Neighbours(w, nw);
+    int common;
+    return this->OutsideLink(around, nv, nw, common);
   }
 
   /// The far edge of a triangle of v (not on edge v-w) that turns over or
@@ -316,24 +328,8 @@ public:
     }
     this->Neighbours(v, nv);
     this->Neighbours(w, nw);
-    int common = 0;
-    for (int u : nv)
-    {
-      if (std::find(nw.begin(), nw.end(), u) != nw.end())
-      {
-        ++common;
-        bool opposite = false;
-        for (int t : around)
-        {
-          opposite = opposite || Has(this->T[t], u);
-        }
-        if (!opposite)
-        {
-          return false;
-        }
-      }
-    }
-    if (common != static_cast<int>(around.size()))
+    int common;
+    if (this->OutsideLink(around, nv, nw, common) >= 0 || common != static_cast<int>(around.size()))
     {
       return false;
     }

@@ -56,12 +56,7 @@ void vtkSurfaceFeatureRecovery::SetFeatureEdgesData(vtkPolyData* lines)
 //------------------------------------------------------------------------------
 int vtkSurfaceFeatureRecovery::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return vtkRemeshFeatureStages::FillInputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -85,13 +80,7 @@ int vtkSurfaceFeatureRecovery::RequestData(vtkInformation* vtkNotUsed(request),
   }
   // Prepare the host, find feature edges, corners, lines and patches (§2).
   vtkRemeshFeatureStages stages;
-  stages.FeatureAngle = this->FeatureAngle;
-  stages.CornerAngle = this->CornerAngle;
-  stages.DetectRidges = this->DetectRidges;
-  stages.MergePoints = this->MergePoints;
-  stages.RelativeMergeTolerance = this->RelativeMergeTolerance;
-  stages.RepairOrientation = this->RepairOrientation;
-  stages.RegionArrayName = this->RegionArrayName ? this->RegionArrayName : "";
+  stages.SetFrom(this);
   const vtkRemeshStatus status = stages.Execute(
     input, userLines, [this](double fraction) { return this->ReportProgress(0.9 * fraction); });
   int result = 1;
