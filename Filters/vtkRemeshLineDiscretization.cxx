@@ -16,15 +16,26 @@
  *      steps of the integral of 1/h, each on a host edge with its parameter;
  *      a line split only to open its loop takes its one inner point at its
  *      host vertex farthest from the chord;
- *   3. a point at every non-manifold vertex, also on no line (pinch corners).
+ *   3. a point at every non-manifold vertex, also on no line (pinch corners);
+ *   4. chords that enclose a point: where a chord and its line's host path
+ *      between the chord's ends enclose a point of another line (or of the
+ *      same line elsewhere), as where a line runs beside a bent one closer
+ *      than the bent one's sagitta, the two discretised lines would cross
+ *      and the patch between them could not be meshed. The chord is split
+ *      at its host vertex farthest from it, until no chord encloses a point
+ *      (each split takes a host vertex of the line, so it ends).
  */
 #include "vtkRemeshLineDiscretization.h"
 
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshSizingField.h"
 
+#include "vtkRemeshVector.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 
 namespace
@@ -78,6 +89,70 @@ std::size_t FarthestFromChord(
     }
   }
   return farthest;
+}
+
+//------------------------------------------------------------------------------
+// Whether x lies in the region that the chord from a to b and the host path
+// between them (the polygon a, path..., b) enclose, seen in the plane of the
+// chord and the path's farthest vertex; points farther off that plane than
+// the path's bend are not in it.
+bool InLens(const vtkRemeshVector& a,
+  const vtkRemeshVector& b,
+  const std::vector<vtkRemeshVector>& path,
+  const vtkRemeshVector& x)
+{
+  using Vec = vtkRemeshVector;
+  const Vec d = b - a;
+  const double length = d.Norm();
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  const Vec u = d * (1.0 / length);
+  double bend = 0.0;
+  Vec across(0, 0, 0);
+  for (const Vec& v : path)
+  {
+    const Vec e = (v - a) - u * (v - a).Dot(u);
+    if (e.Norm() > bend)
+    {
+      bend = e.Norm();
+      across = e;
+    }
+  }
+  if (!(bend > 1e-9 * length))
+  {
+    return false; // a straight path: no region
+  }
+  const Vec w = across * (1.0 / bend);
+  const Vec n = u.Cross(w);
+  const Vec r = x - a;
+  if (std::fabs(r.Dot(n)) > bend || r.Dot(w) <= 1e-9 * length)
+  {
+    return false;
+  }
+  // Crossings of the polygon's edges by the ray from x along +u.
+  const double px = r.Dot(u), py = r.Dot(w);
+  bool inside = false;
+  auto crossing = [&](const Vec& p, const Vec& q)
+  {
+    const double p1 = (p - a).Dot(u), p2 = (p - a).Dot(w);
+    const double q1 = (q - a).Dot(u), q2 = (q - a).Dot(w);
+    if ((p2 > py) != (q2 > py))
+    {
+      const double at = p1 + (py - p2) * (q1 - p1) / (q2 - p2);
+      inside = at > px ? !inside : inside;
+    }
+  };
+  Vec previous = a;
+  for (const Vec& v : path)
+  {
+    crossing(previous, v);
+    previous = v;
+  }
+  crossing(previous, b);
+  crossing(b, a);
+  return inside;
 }
 } // namespace
 
@@ -282,11 +357,15 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     return result.CornerPoint[vertex];
   };
   result.Points.resize(numberOfLines);
+  // Per line point: where it is along the line's host vertices (i + t on
+  // the segment from vertex i to i + 1).
+  std::vector<std::vector<double>> along(numberOfLines);
   for (std::size_t l = 0; l < numberOfLines; ++l)
   {
     const auto& line = features.Lines[l];
     auto& ids = result.Points[l];
     ids.push_back(cornerPoint(line.Vertices.front()));
+    along[l].push_back(0.0);
     // Cumulative integral of 1/h at the line's host vertices.
     std::vector<double> integral(line.Vertices.size(), 0.0);
     for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
@@ -306,6 +385,7 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       LocateOnEdge(host, line.Edges[k], line.Vertices[k], 0.0, face, bary);
       ids.push_back(points.Add(host.GetPoint(line.Vertices[k]), face, bary,
         vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
+      along[l].push_back(static_cast<double>(k));
     }
     for (vtkIdType s = 1; s < segments[l] && !opened[l]; ++s)
     {
@@ -326,8 +406,10 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       double bary[3];
       LocateOnEdge(host, line.Edges[i], line.Vertices[i], t, face, bary);
       ids.push_back(points.Add(x, face, bary, vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
+      along[l].push_back(static_cast<double>(i) + t);
     }
     ids.push_back(cornerPoint(line.Vertices.back()));
+    along[l].push_back(static_cast<double>(line.Vertices.size() - 1));
   }
   // 3. Non-manifold vertices (where parts of the surface touch): a point
   // even when on no line, which every patch around must keep.
@@ -340,5 +422,170 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       cornerPoint(v);
     }
   }
+  result.SplitChords =
+    SplitChordsAroundPoints(host, features, size.LargestSize(), points, along, result);
   return result;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  double h,
+  vtkRemeshMeshPoints& points,
+  std::vector<std::vector<double>>& along,
+  vtkRemeshLinePoints& result)
+{
+  using Vec = vtkRemeshVector;
+  if (!(h > 0.0))
+  {
+    return 0;
+  }
+  // The points in cells h wide.
+  auto key = [h](const Vec& x)
+  {
+    const auto c = [h](double v) { return static_cast<std::int64_t>(std::floor(v / h)) & 0x1FFFFF; };
+    return static_cast<std::uint64_t>(c(x.x) | (c(x.y) << 21) | (c(x.z) << 42));
+  };
+  std::unordered_map<std::uint64_t, std::vector<vtkIdType>> cells;
+  for (vtkIdType p = 0; p < points.GetNumberOfPoints(); ++p)
+  {
+    cells[key(Vec(points.GetPoint(p)))].push_back(p);
+  }
+  vtkIdType splits = 0;
+  std::vector<Vec> path;
+  for (bool again = true; again;)
+  {
+    again = false;
+    for (std::size_t l = 0; l < features.Lines.size(); ++l)
+    {
+      const auto& line = features.Lines[l];
+      auto& ids = result.Points[l];
+      auto& at = along[l];
+      for (std::size_t j = 0; j + 1 < ids.size();)
+      {
+        // The host vertices strictly between the chord's two ends.
+        const auto first = static_cast<std::size_t>(std::floor(at[j])) + 1;
+        const auto last = static_cast<std::size_t>(std::ceil(at[j + 1])) - 1;
+        if (first > last || last >= line.Vertices.size())
+        {
+          ++j;
+          continue;
+        }
+        const Vec a(points.GetPoint(ids[j])), b(points.GetPoint(ids[j + 1]));
+        path.clear();
+        Vec low = a, high = a;
+        auto grow = [&](const Vec& x)
+        {
+          low = Vec(std::min(low.x, x.x), std::min(low.y, x.y), std::min(low.z, x.z));
+          high = Vec(std::max(high.x, x.x), std::max(high.y, x.y), std::max(high.z, x.z));
+        };
+        grow(b);
+        for (std::size_t k = first; k <= last; ++k)
+        {
+          path.emplace_back(host.GetPoint(line.Vertices[k]));
+          grow(path.back());
+        }
+        // Only a point of a line that bounds a patch with this one (or a
+        // corner) can make that patch's boundary cross itself.
+        auto sharePatch = [&](vtkIdType p)
+        {
+          if (points.Kind[p] != vtkRemeshPointKind::Line)
+          {
+            return true;
+          }
+          const auto& mine = line.Patches;
+          const auto& theirs = features.Lines[points.Owner[p]].Patches;
+          return std::find_first_of(mine.begin(), mine.end(), theirs.begin(), theirs.end()) !=
+            mine.end();
+        };
+        // A point within h/100 of the host path touches the line (two lines
+        // that nearly meet) rather than lies across the chord: a split
+        // there would put two points on top of each other.
+        auto touches = [&](const Vec& x)
+        {
+          Vec previous = a;
+          auto near = [&](const Vec& p, const Vec& q)
+          {
+            const Vec d = q - p;
+            const double d2 = d.Dot(d);
+            const double t = d2 > 0.0 ? std::min(1.0, std::max(0.0, (x - p).Dot(d) / d2)) : 0.0;
+            return (x - (p + d * t)).Norm() < 0.01 * h;
+          };
+          for (const Vec& v : path)
+          {
+            if (near(previous, v))
+            {
+              return true;
+            }
+            previous = v;
+          }
+          return near(previous, b);
+        };
+        bool enclosed = false;
+        const Vec lo(std::floor(low.x / h), std::floor(low.y / h), std::floor(low.z / h));
+        const Vec hi(std::floor(high.x / h), std::floor(high.y / h), std::floor(high.z / h));
+        for (double cx = lo.x; cx <= hi.x && !enclosed; ++cx)
+        {
+          for (double cy = lo.y; cy <= hi.y && !enclosed; ++cy)
+          {
+            for (double cz = lo.z; cz <= hi.z && !enclosed; ++cz)
+            {
+              const auto found = cells.find(key(Vec((cx + 0.5) * h, (cy + 0.5) * h, (cz + 0.5) * h)));
+              if (found == cells.end())
+              {
+                continue;
+              }
+              for (vtkIdType p : found->second)
+              {
+                const Vec x(points.GetPoint(p));
+                if (p != ids[j] && p != ids[j + 1] && sharePatch(p) && InLens(a, b, path, x) &&
+                  !touches(x))
+                {
+                  enclosed = true;
+                  break;
+                }
+              }
+            }
+          }
+        }
+        if (!enclosed)
+        {
+          ++j;
+          continue;
+        }
+        // Split at the path's vertex farthest from the chord (none within
+        // h/100 of the chord's ends, which would double a point).
+        const Vec u = (b - a).Unit();
+        std::size_t farthest = 0;
+        double most = -1.0;
+        for (std::size_t k = first; k <= last; ++k)
+        {
+          const Vec& v = path[k - first];
+          const Vec e = v - a;
+          const double off = (e - u * e.Dot(u)).Norm();
+          if (off > most && (v - a).Norm() >= 0.01 * h && (v - b).Norm() >= 0.01 * h)
+          {
+            most = off;
+            farthest = k;
+          }
+        }
+        if (most < 0.0)
+        {
+          ++j;
+          continue;
+        }
+        vtkIdType face;
+        double bary[3];
+        LocateOnEdge(host, line.Edges[farthest], line.Vertices[farthest], 0.0, face, bary);
+        const vtkIdType added = points.Add(host.GetPoint(line.Vertices[farthest]), face, bary,
+          vtkRemeshPointKind::Line, static_cast<vtkIdType>(l));
+        ids.insert(ids.begin() + static_cast<std::ptrdiff_t>(j + 1), added);
+        at.insert(at.begin() + static_cast<std::ptrdiff_t>(j + 1), static_cast<double>(farthest));
+        cells[key(Vec(points.GetPoint(added)))].push_back(added);
+        ++splits;
+        again = true; // the new point may lie in another line's chord
+      }
+    }
+  }
+  return splits;
 }

@@ -23,6 +23,7 @@
 #include "vtkRemeshTypes.h"                          // for the structs
 
 #include <cstddef> // for std::size_t
+#include <vector>  // for std::vector
 
 class vtkRemeshHostSurface;
 class vtkRemeshSizingField;
@@ -55,6 +56,17 @@ public:
     std::size_t first,
     double tolerance,
     double& t);
+
+private:
+  /// Pass 4: splits every chord that encloses a point with its host path
+  /// (`along`: per line point, its place i + t along the line's vertices);
+  /// returns the number of splits. Points are bucketed in cells h wide.
+  static vtkIdType SplitChordsAroundPoints(const vtkRemeshHostSurface& host,
+    const vtkRemeshFeatures& features,
+    double h,
+    vtkRemeshMeshPoints& points,
+    std::vector<std::vector<double>>& along,
+    vtkRemeshLinePoints& result);
 };
 
 #endif

@@ -220,6 +220,8 @@ struct vtkRemeshLinePoints
   /// Non-manifold host vertices (parts touching at a point): each has a
   /// CornerPoint that every patch around must keep, on its lines or not.
   std::vector<vtkIdType> PinchCorners;
+  /// Chords split because they and their host path enclosed another point.
+  vtkIdType SplitChords = 0;
 };
 
 #endif

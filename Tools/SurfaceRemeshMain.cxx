@@ -627,6 +627,7 @@ int main(int argc, char* argv[])
       report.Set("features", "suppressed_ridge_edges", count("SuppressedRidgeEdges"));
       report.Set("features", "pruned_dangling_lines", count("PrunedDanglingLines"));
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
+      report.Set("mesh", "split_line_chords", count("LineSplitChords"));
       report.Set("mesh", "dropped_inner_lines", count("DroppedInnerLines"));
       report.Set("mesh", "intersecting_patch_meshes", count("IntersectingPatchMeshes"));
       report.Set("mesh", "improvement_swaps", count("ImprovementSwaps"));

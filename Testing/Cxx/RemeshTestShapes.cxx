@@ -4,8 +4,11 @@
 #include "SurfaceRemeshIO.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
+#include "vtkDelaunay2D.h"
+#include "vtkIntArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
@@ -17,6 +20,7 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -344,6 +348,56 @@ vtkSmartPointer<vtkPolyData> RoofWithSliverHole()
     }
   }
   return Make(coordinates, faces);
+}
+
+vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap)
+{
+  std::vector<double> radii;
+  for (int k = 1; k <= 10; ++k)
+  {
+    radii.push_back(0.1 * k);
+  }
+  radii.push_back(1.0 + gap);
+  for (int k = 0; k < 9; ++k)
+  {
+    radii.push_back(1.0 + gap + 0.1 + k * (0.9 - gap) / 8.0);
+  }
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0.0, 0.0, 0.0);
+  for (double r : radii)
+  {
+    const int n = std::max(8, static_cast<int>(120 * r));
+    for (int i = 0; i < n; ++i)
+    {
+      const double t = 2.0 * M_PI * i / n + 0.37 * r;
+      points->InsertNextPoint(r * std::cos(t), r * std::sin(t), 0.0);
+    }
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkDelaunay2D> delaunay;
+  delaunay->SetInputData(cloud);
+  delaunay->Update();
+  auto disc = vtkSmartPointer<vtkPolyData>::New();
+  disc->DeepCopy(delaunay->GetOutput());
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (vtkIdType c = 0; c < disc->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    disc->GetCellPoints(c, n, ids);
+    double x = 0.0, y = 0.0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      x += disc->GetPoint(ids[k])[0] / n;
+      y += disc->GetPoint(ids[k])[1] / n;
+    }
+    const double r = std::hypot(x, y);
+    region->InsertNextValue(r < 1.0 ? 1 : (r < 1.0 + gap && y > -0.5 ? 2 : 0));
+  }
+  disc->GetCellData()->AddArray(region);
+  return disc;
 }
 
 vtkSmartPointer<vtkPolyData> MoebiusStrip()

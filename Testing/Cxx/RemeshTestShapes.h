@@ -69,6 +69,14 @@ vtkSmartPointer<vtkPolyData> SliverTube(int n = 24, double length = 8.0);
 /// straight path of two edges between the same two corners (a scan's
 /// one-face hole beside a ridge).
 vtkSmartPointer<vtkPolyData> RoofWithSliverHole();
+/// Flat disc of radius 2 in z = 0 (Delaunay triangulation of points on
+/// concentric circles, each turned a little from the last) with an integer
+/// cell array "Region": 1 inside the circle of radius 1, 2 in the ring
+/// between radius 1 and 1 + gap where y > -0.5 (an arc that ends at two
+/// corners on the circle), 0 elsewhere. A region array makes the borders
+/// lines: the arc runs beside the circle, closer than a chord of size h
+/// sags when gap < h^2 / 8.
+vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap);
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

@@ -3,6 +3,7 @@
 #include "RemeshTestChecks.h"
 #include "RemeshTestShapes.h"
 #include "vtkDiscreteSurfaceRemesher.h"
+#include "vtkRemeshSelfIntersection.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -479,6 +480,62 @@ TEST(DiscreteSurfaceRemesher, AOneFaceHoleBetweenTwoCornersStaysOpen)
     holeEdges += (use.second == 1 && nearHole) ? 1 : 0;
   }
   EXPECT_EQ(holeEdges, 3);
+}
+
+TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
+{
+  // The arc of the disc runs 0.02 (or 0.1) outside the circle; at h = 0.5
+  // (or 1.3) the circle's chords sag by about h^2 / 8, more than that, and
+  // the arc's chords cut into them: the ring between had a boundary that
+  // crossed itself (measured before: "Cannot remesh patch 2 (161 host
+  // faces): 17 front side(s) could not be closed", and patch 1 for the
+  // other). The chords that enclose a point of the other line are split at
+  // their host vertex farthest from the chord.
+  for (const auto& [gap, h] : { std::pair<double, double>{ 0.02, 0.5 }, { 0.1, 1.3 } })
+  {
+    auto disc = RemeshTestShapes::DiscWithNarrowArc(gap);
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(disc);
+    remesher->SetRegionArrayName("Region");
+    remesher->SetTargetEdgeLength(h);
+    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << "gap " << gap << ": " << result.Message;
+    EXPECT_GT(result.Count("LineSplitChords"), 0.0) << "gap " << gap;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh)) << "gap " << gap;
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << "gap " << gap;
+    // Flat: no triangle turned over (all face +z or all -z) and no two
+    // triangles overlap.
+    std::vector<double> points(3 * result.Mesh->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      result.Mesh->GetPoint(p, points.data() + 3 * p);
+    }
+    std::vector<vtkIdType> triangles;
+    int up = 0, down = 0;
+    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      result.Mesh->GetCellPoints(c, n, ids);
+      triangles.insert(triangles.end(), ids, ids + 3);
+      const double* a = points.data() + 3 * ids[0];
+      const double* b = points.data() + 3 * ids[1];
+      const double* d = points.data() + 3 * ids[2];
+      const double z = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+      (z > 0.0 ? up : down) += 1;
+    }
+    EXPECT_EQ(std::min(up, down), 0) << "gap " << gap;
+    EXPECT_EQ(vtkRemeshSelfIntersection().Execute(points, triangles).Pairs, 0) << "gap " << gap;
+    // All three regions are in the output.
+    std::set<double> patches;
+    auto* ids = result.Mesh->GetCellData()->GetArray("PatchId");
+    ASSERT_NE(ids, nullptr);
+    for (vtkIdType c = 0; c < ids->GetNumberOfTuples(); ++c)
+    {
+      patches.insert(ids->GetTuple1(c));
+    }
+    EXPECT_EQ(patches.size(), 3u) << "gap " << gap;
+  }
 }
 
 TEST(DiscreteSurfaceRemesher, AMoebiusStripGivesAnErrorThatSaysWhy)
