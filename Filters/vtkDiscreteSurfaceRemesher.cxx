@@ -239,14 +239,20 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     line = line >= 0 && prunedLines[line] ? -1 : line; // inner edges from now on
   }
 
-  // Where the geometry asks for less than h (AdaptiveSize): curvature and
-  // bent lines, graded.
+  // Where the geometry asks for less than h: curvature and bent lines that
+  // the uniform size would cut by more than the chord error (and, with
+  // AdaptiveSize, that it would turn by more than CurvatureAngle), graded.
   timer->StartTimer();
   vtkRemeshSizeFromGeometry::Counts sizeCounts;
-  if (this->AdaptiveSize)
+  if (this->AdaptiveSize || this->ChordError > 0.0)
   {
     vtkRemeshSizeFromGeometry geometric;
-    geometric.TurnAngle = this->CurvatureAngle;
+    geometric.TurnAngle = this->AdaptiveSize ? this->CurvatureAngle : 0.0;
+    geometric.SurfaceChordTolerance = this->ChordError;
+    const double adaptiveChord = 0.05; // of h, along lines with AdaptiveSize
+    geometric.ChordTolerance = this->AdaptiveSize
+      ? (this->ChordError > 0.0 ? std::min(adaptiveChord, this->ChordError) : adaptiveChord)
+      : this->ChordError;
     geometric.Gradation = this->SizeGradation;
     size.Grid = geometric.Execute(host, stages.Features, patches, prunedLines, h, sizeCounts);
   }
@@ -439,6 +445,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "EdgesInBand", quality.EdgesInBand },
     { "EdgesInLocalBand", localBand },
     { "SizeAdaptive", this->AdaptiveSize ? 1.0 : 0.0 },
+    { "SizeChordError", this->ChordError },
     { "SizeCurvatureSources", static_cast<double>(sizeCounts.CurvatureSources) },
     { "SizeLineSources", static_cast<double>(sizeCounts.LineSources) },
     { "SizeGridNodes", static_cast<double>(sizeCounts.Nodes) },
@@ -527,6 +534,7 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DanglingLineLength: " << this->DanglingLineLength << "\n";
   os << indent << "SmallPatchArea: " << this->SmallPatchArea << "\n";
   os << indent << "AdaptiveSize: " << (this->AdaptiveSize ? "On" : "Off") << "\n";
+  os << indent << "ChordError: " << this->ChordError << "\n";
   os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";
   os << indent << "SizeGradation: " << this->SizeGradation << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";

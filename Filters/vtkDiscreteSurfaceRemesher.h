@@ -195,6 +195,24 @@ public:
 
   ///@{
   /**
+   * Chord error: the largest distance, as a fraction of the target edge
+   * length, by which the new mesh may leave the input where the input
+   * curves (a triangle across a bump or a thin rounded part, a chord across
+   * a bent line). Where triangles or line chords of the uniform size would
+   * leave the input by more, the size drops there (never below a tenth of
+   * the target, nor below MinimumEdgeLength) and grows back by at most
+   * SizeGradation per unit distance; elsewhere it stays uniform. With
+   * AdaptiveSize, the tighter of the two asks. 0 (the default) keeps the
+   * size uniform everywhere; 0.1 keeps the mesh within about 0.1 h of a
+   * curved input at a few per cent more triangles on most inputs (more on
+   * scans whose detail is smaller than h). Range [0, 1].
+   */
+  vtkSetClampMacro(ChordError, double, 0.0, 1.0);
+  vtkGetMacro(ChordError, double);
+  ///@}
+
+  ///@{
+  /**
    * With AdaptiveSize: the largest angle, in degrees, by which the surface
    * may turn along one edge. Range [1, 90]. Default 20.
    */
@@ -204,8 +222,8 @@ public:
 
   ///@{
   /**
-   * With AdaptiveSize: how fast the size may grow with distance (0.3: by
-   * 0.3 h over a distance h). Range [0.05, 2]. Default 0.3.
+   * With AdaptiveSize or a ChordError: how fast the size may grow with
+   * distance (0.3: by 0.3 h over a distance h). Range [0.05, 2]. Default 0.3.
    */
   vtkSetClampMacro(SizeGradation, double, 0.05, 2.0);
   vtkGetMacro(SizeGradation, double);
@@ -305,6 +323,7 @@ private:
   double DanglingLineLength = 2.0;
   double SmallPatchArea = 0.25;
   bool AdaptiveSize = false;
+  double ChordError = 0.0;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   int OutputPointsPrecision = DEFAULT_PRECISION;

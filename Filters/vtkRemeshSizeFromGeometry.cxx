@@ -138,7 +138,8 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
   // 1. Curvature inside patches, between groups of faces (per cell, patch
   // and edge-connected piece).
   const double turn = vtkMath::RadiansFromDegrees(this->TurnAngle);
-  if (turn > 0.0)
+  const double surfaceChord = this->SurfaceChordTolerance;
+  if (turn > 0.0 || surfaceChord > 0.0)
   {
     std::vector<vtkIdType> parent(numberOfFaces);
     std::iota(parent.begin(), parent.end(), 0);
@@ -212,9 +213,18 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
           (where[g] * (1.0 / area[g]) - middle).Norm());
       const bool fine = members[f] >= FineGroup || members[g] >= FineGroup;
       const double d = std::max(fine ? 0.5 * cell : 1e-3 * cell, nearest);
-      if (phi * h > turn * d)
+      if (!(phi > 0.0))
       {
-        addSegment(a, b, turn * d / (phi * h), counts.CurvatureSources);
+        continue;
+      }
+      double ratio = turn > 0.0 ? turn * d / (phi * h) : 1.0;
+      if (surfaceChord > 0.0)
+      {
+        ratio = std::min(ratio, std::sqrt(6.0 * surfaceChord * d / (phi * h)));
+      }
+      if (ratio < 1.0)
+      {
+        addSegment(a, b, ratio, counts.CurvatureSources);
       }
     }
   }

@@ -17,6 +17,11 @@
  *   groups average the noise of a fine scan over h/2 (groups of a few faces
  *   or more are not compared over less than h/4); on a coarse tessellation
  *   they are its facets, down to a narrow strip round a thin part's nose.
+ *   With SurfaceChordTolerance, the same turn also bounds how far a
+ *   triangle may leave the curved surface: a triangle of edge l on a surface
+ *   of curvature k = phi / d leaves it by up to k l^2 / 6 at its centroid
+ *   (a sphere's worst case), at most SurfaceChordTolerance h:
+ *   r = sqrt(6 SurfaceChordTolerance d / (phi h)). The smaller ratio wins.
  * - bent lines: a line whose polyline turns by tau over an arc s (measured
  *   over at least h/4 each side) has curvature k = 2 tau / s; its chords may
  *   leave it by at most ChordTolerance h: r = sqrt(8 ChordTolerance / (k h)).
@@ -38,7 +43,8 @@ class vtkRemeshSizeGrid;
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshSizeFromGeometry
 {
 public:
-  double TurnAngle = 20.0;       ///< degrees an edge may turn the surface by; 0: no curvature source
+  double TurnAngle = 20.0;       ///< degrees an edge may turn the surface by; 0: none
+  double SurfaceChordTolerance = 0.0; ///< of h, how far a triangle may leave a curved surface; 0: none
   double ChordTolerance = 0.05;  ///< of h, how far a line's chord may leave it; 0: none
   double Gradation = 0.3;        ///< size growth per unit distance
   double Floor = 0.1;            ///< smallest ratio

@@ -215,6 +215,21 @@
         between nearly coplanar triangles of one patch, never on a line). 0
         keeps only the swaps. Range [0, 20]; default 2.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty command="SetChordError"
+                            name="ChordError"
+                            label="Chord Error"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0" />
+        <Documentation>The largest distance, as a fraction of the target edge
+        length, by which the new mesh may leave the input where it curves (a
+        triangle across a bump or a thin rounded part, a chord across a bent
+        line). There the size drops (never below a tenth of the target) and
+        grows back by at most Size Gradation per unit distance; elsewhere it
+        stays uniform. 0 (the default) keeps the size uniform everywhere;
+        0.1 keeps the mesh within about 0.1 h of a curved input. Range
+        [0, 1].</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty command="SetAdaptiveSize"
                          name="AdaptiveSize"
                          label="Adaptive Size"
@@ -247,7 +262,7 @@
                             default_values="0.3"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="2.0" />
-        <Documentation>With Adaptive Size: how fast the size may grow with
+        <Documentation>With Adaptive Size or a Chord Error: how fast the size may grow with
         distance (0.3: by 0.3 h over a distance h). Range [0.05, 2]; default
         0.3.</Documentation>
       </DoubleVectorProperty>

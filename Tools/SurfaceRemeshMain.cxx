@@ -56,10 +56,13 @@ Remeshing (without --features-only):
   --relative-edge-length R   target edge length as a fraction of the diagonal
   --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 2)
   --small-patch-area A       merge ridge-bounded patches smaller than A h^2 (default 0.25; 0: keep)
+  --chord-error E            smaller edges where triangles or chords of size h would
+                             leave the curved input by more than E h (down to h/10,
+                             graded; default 0: uniform h everywhere)
   --adaptive-size            smaller edges where the surface curves or a line bends
-                             (down to h/10, graded; default: uniform h)
+                             (down to h/10, graded; default: off)
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
-  --size-gradation G         with --adaptive-size: size growth per unit distance (default 0.3)
+  --size-gradation G         size growth per unit distance where the size drops (default 0.3)
   --dangling-line-length L   drop dangling ridges shorter than L h (default 2; 0: keep)
   --recovery MODE            none | closest-point | quadratic | cubic: move the new
                              points off the input's facets (default none)
@@ -95,6 +98,7 @@ struct Options
   bool MeasureFidelity = true;
   double SmallPatchArea = 0.25;
   bool AdaptiveSize = false;
+  double ChordError = 0.0;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
@@ -228,6 +232,10 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--adaptive-size")
     {
       options.AdaptiveSize = true;
+    }
+    else if (arg == "--chord-error")
+    {
+      options.ChordError = ParseNumber(arg, value(), 0.0, 1.0);
     }
     else if (arg == "--curvature-angle")
     {
@@ -472,6 +480,7 @@ int main(int argc, char* argv[])
     remesher->SetMeasureFidelity(options.MeasureFidelity);
     remesher->SetSmallPatchArea(options.SmallPatchArea);
     remesher->SetAdaptiveSize(options.AdaptiveSize);
+    remesher->SetChordError(options.ChordError);
     remesher->SetCurvatureAngle(options.CurvatureAngle);
     remesher->SetSizeGradation(options.SizeGradation);
     remesher->SetDanglingLineLength(options.DanglingLineLength);
@@ -586,6 +595,7 @@ int main(int argc, char* argv[])
       report.Set(
         "quality", "small_angle_triangles_at_corners", count("SmallAngleTrianglesAtCorners"));
       report.Set("sizing", "adaptive", count("SizeAdaptive") > 0.0 ? "on" : "off");
+      report.Set("sizing", "chord_error", options.ChordError);
       report.Set("sizing", "curvature_angle", options.CurvatureAngle);
       report.Set("sizing", "gradation", options.SizeGradation);
       report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));

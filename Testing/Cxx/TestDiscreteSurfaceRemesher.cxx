@@ -623,6 +623,11 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
   EXPECT_EQ(remesher->GetCurvatureAngle(), 20.0);
   remesher->SetCurvatureAngle(0.0); // clamped
   EXPECT_EQ(remesher->GetCurvatureAngle(), 1.0);
+  EXPECT_EQ(remesher->GetChordError(), 0.0);
+  remesher->SetChordError(-1.0); // clamped
+  EXPECT_EQ(remesher->GetChordError(), 0.0);
+  remesher->SetChordError(2.0); // clamped
+  EXPECT_EQ(remesher->GetChordError(), 1.0);
   EXPECT_EQ(remesher->GetSizeGradation(), 0.3);
   remesher->SetSizeGradation(10.0); // clamped
   EXPECT_EQ(remesher->GetSizeGradation(), 2.0);
@@ -645,6 +650,7 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
          "GeneratePatchIds",
          "GenerateHostFaceIds",
          "AdaptiveSize",
+         "ChordError",
          "CurvatureAngle",
          "SizeGradation",
          "DetectRidges",
@@ -695,6 +701,49 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeFollowsTheCurvatureOfAThinTorus)
   EXPECT_LT(adaptive.Count("EdgesInBand"), adaptive.Count("EdgesInLocalBand"));
   EXPECT_GT(adaptive.Count("MeanQuality"), 0.95);
   EXPECT_EQ(uniform.Count("EdgesInLocalBand"), uniform.Count("EdgesInBand"));
+}
+
+TEST(DiscreteSurfaceRemesher, ChordErrorRefinesOnlyWhereTheUniformMeshCutsTheSurface)
+{
+  // The thin torus (tube 0.3). At h = 0.15 a triangle leaves the tube by
+  // about h^2 / (6 * 0.3) = 0.08 h, within the chord error of 0.1 h: the
+  // size stays about uniform (the turn between facets cut by the size
+  // grid's cells is measured over less than a facet, so a few sources ask
+  // for a little less) and the mesh is about the one without. At
+  // h = 0.3 it would leave it by 0.17 h: the size drops round the tube, the
+  // mesh follows the input more closely, and with a chord error of 0 it
+  // does not (measured: 332 -> 586 triangles, input-to-output distance
+  // 0.067 -> 0.046, 99% of edges in the band of the size asked for; at
+  // h = 0.15, 1278 and 1268 triangles, smallest size ratio 0.94).
+  auto torus = RemeshTestShapes::Torus();
+  auto withChord = [&](double relative, double chord)
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(torus);
+    remesher->SetRelativeEdgeLength(relative);
+    remesher->SetChordError(chord);
+    remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    return RemeshTestChecks::Update(remesher);
+  };
+  const auto fineUniform = withChord(0.04, 0.0);
+  const auto fineChord = withChord(0.04, 0.1);
+  ExpectValidClosedMesh(fineChord, torus, 0);
+  EXPECT_GT(fineChord.Count("SizeSmallestRatio"), 0.8);
+  EXPECT_LT(std::abs(fineChord.Mesh->GetNumberOfCells() - fineUniform.Mesh->GetNumberOfCells()),
+    0.05 * fineUniform.Mesh->GetNumberOfCells());
+  EXPECT_GT(fineChord.Count("EdgesInBand"), 0.95);
+
+  const auto coarseUniform = withChord(0.08, 0.0);
+  const auto coarseChord = withChord(0.08, 0.1);
+  ExpectValidClosedMesh(coarseUniform, torus, 0);
+  ExpectValidClosedMesh(coarseChord, torus, 0);
+  EXPECT_EQ(coarseUniform.Count("SizeCurvatureSources"), 0.0);
+  EXPECT_GT(coarseChord.Count("SizeCurvatureSources"), 0.0);
+  EXPECT_EQ(coarseChord.Count("SizeAdaptive"), 0.0);
+  EXPECT_GT(coarseChord.Mesh->GetNumberOfCells(), 1.2 * coarseUniform.Mesh->GetNumberOfCells());
+  EXPECT_LT(coarseChord.Count("DistanceMaxInToOut"), 0.8 * coarseUniform.Count("DistanceMaxInToOut"));
+  EXPECT_GT(coarseChord.Count("EdgesInLocalBand"), 0.9);
+  EXPECT_GT(coarseChord.Count("MeanQuality"), 0.95);
 }
 
 TEST(DiscreteSurfaceRemesher, AdaptiveSizeAndCubicRecoveryTogether)

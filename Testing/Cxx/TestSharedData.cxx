@@ -211,6 +211,26 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
   EXPECT_GT(adaptive.Count("EdgesInLocalBand"), 0.9); // measured 0.93
   EXPECT_GT(adaptive.Count("SizeCurvatureSources"), 0.0);
   EXPECT_GT(adaptive.Count("MeanQuality"), 0.96);
+
+  // A chord error of 0.1 h refines only where the uniform mesh would cut
+  // the hull by more (measured: 0.15 h from the input, 3178 triangles
+  // against 2336 uniform and 9382 with AdaptiveSize).
+  const RemeshTestChecks::Run chord = RemeshWith(input,
+    0.02,
+    [](vtkDiscreteSurfaceRemesher* remesher)
+    {
+      remesher->SetChordError(0.1);
+      remesher->SetMeasureFidelity(true);
+    });
+  ASSERT_EQ(chord.Errors, 0) << chord.Message;
+  EXPECT_LT(chord.Count("DistanceMaxInToOutRelative"), 0.25);
+  EXPECT_EQ(chord.Count("SizeAdaptive"), 0.0);
+  EXPECT_GT(chord.Count("SizeCurvatureSources"), 0.0);
+  EXPECT_LT(chord.Mesh->GetNumberOfCells(), adaptive.Mesh->GetNumberOfCells());
+  EXPECT_GT(chord.Mesh->GetNumberOfCells(), uniform.Mesh->GetNumberOfCells());
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(chord.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(chord.Mesh));
+  EXPECT_GT(chord.Count("MeanQuality"), 0.96);
 }
 
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
