@@ -45,6 +45,20 @@ def main(plugin, bracket):
     check(adaptive == 1 and mesh.GetNumberOfCells() > 2 * uniform,
           "sphere remeshed with Adaptive Size: %d cells against %d" % (mesh.GetNumberOfCells(), uniform))
 
+    # Chord Error reaches the filter: at h = 0.3 the sphere's (radius 0.5)
+    # triangles would leave it by about h^2 / 3 = 0.1 h, more than 0.05 h.
+    check(remesher.ChordError == 0.0, "remesher defaults: ChordError 0")
+    remesher.AdaptiveSize = 0
+    remesher.TargetEdgeLength = 0.3
+    remesher.UpdatePipeline()
+    coarse = servermanager.Fetch(remesher).GetNumberOfCells()
+    remesher.ChordError = 0.05
+    remesher.UpdatePipeline()
+    mesh = servermanager.Fetch(remesher)
+    chord = mesh.GetFieldData().GetArray("SizeChordError").GetValue(0)
+    check(chord == 0.05 and mesh.GetNumberOfCells() > coarse,
+          "sphere remeshed with Chord Error 0.05: %d cells against %d" % (mesh.GetNumberOfCells(), coarse))
+
     reader = OpenDataFile(bracket)
     features = features_type(Input=reader)
     features.UpdatePipeline()
