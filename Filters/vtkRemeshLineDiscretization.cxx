@@ -154,6 +154,83 @@ bool InLens(const vtkRemeshVector& a,
   crossing(b, a);
   return inside;
 }
+
+//------------------------------------------------------------------------------
+// Whether x lies within `tolerance` of the polyline a, path..., b.
+bool NearPath(const vtkRemeshVector& a,
+  const vtkRemeshVector& b,
+  const std::vector<vtkRemeshVector>& path,
+  const vtkRemeshVector& x,
+  double tolerance)
+{
+  using Vec = vtkRemeshVector;
+  auto near = [&](const Vec& p, const Vec& q)
+  {
+    const Vec d = q - p;
+    const double d2 = d.Dot(d);
+    const double t = d2 > 0.0 ? std::min(1.0, std::max(0.0, (x - p).Dot(d) / d2)) : 0.0;
+    return (x - (p + d * t)).Norm() < tolerance;
+  };
+  Vec previous = a;
+  for (const Vec& v : path)
+  {
+    if (near(previous, v))
+    {
+      return true;
+    }
+    previous = v;
+  }
+  return near(previous, b);
+}
+
+//------------------------------------------------------------------------------
+// Point ids in cubic cells `Width` wide.
+class PointBuckets
+{
+public:
+  explicit PointBuckets(double width)
+    : Width(width)
+  {
+  }
+  void Add(vtkIdType id, const vtkRemeshVector& x)
+  {
+    this->Cells[this->Key(this->Cell(x.x), this->Cell(x.y), this->Cell(x.z))].push_back(id);
+  }
+  /// Whether `test` holds for a point in the cells that the box from `low`
+  /// to `high` touches (stops at the first).
+  template <typename Test>
+  bool Any(const vtkRemeshVector& low, const vtkRemeshVector& high, Test test) const
+  {
+    for (long i = this->Cell(low.x); i <= this->Cell(high.x); ++i)
+    {
+      for (long j = this->Cell(low.y); j <= this->Cell(high.y); ++j)
+      {
+        for (long k = this->Cell(low.z); k <= this->Cell(high.z); ++k)
+        {
+          const auto found = this->Cells.find(this->Key(i, j, k));
+          if (found != this->Cells.end() &&
+            std::any_of(found->second.begin(), found->second.end(), test))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+private:
+  long Cell(double v) const { return static_cast<long>(std::floor(v / this->Width)); }
+  static std::uint64_t Key(long i, long j, long k)
+  {
+    // 21 bits per axis; far cells may share a key, which only adds candidates.
+    const std::uint64_t mask = 0x1FFFFF;
+    return (static_cast<std::uint64_t>(i) & mask) | ((static_cast<std::uint64_t>(j) & mask) << 21) |
+      ((static_cast<std::uint64_t>(k) & mask) << 42);
+  }
+  double Width;
+  std::unordered_map<std::uint64_t, std::vector<vtkIdType>> Cells;
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -440,16 +517,10 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
   {
     return 0;
   }
-  // The points in cells h wide.
-  auto key = [h](const Vec& x)
-  {
-    const auto c = [h](double v) { return static_cast<std::int64_t>(std::floor(v / h)) & 0x1FFFFF; };
-    return static_cast<std::uint64_t>(c(x.x) | (c(x.y) << 21) | (c(x.z) << 42));
-  };
-  std::unordered_map<std::uint64_t, std::vector<vtkIdType>> cells;
+  PointBuckets buckets(h);
   for (vtkIdType p = 0; p < points.GetNumberOfPoints(); ++p)
   {
-    cells[key(Vec(points.GetPoint(p)))].push_back(p);
+    buckets.Add(p, Vec(points.GetPoint(p)));
   }
   vtkIdType splits = 0;
   std::vector<Vec> path;
@@ -461,6 +532,19 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
       const auto& line = features.Lines[l];
       auto& ids = result.Points[l];
       auto& at = along[l];
+      // Only a point of a line that bounds a patch with this one (or a
+      // corner) can make that patch's boundary cross itself.
+      auto sharesPatch = [&](vtkIdType p)
+      {
+        if (points.Kind[p] != vtkRemeshPointKind::Line)
+        {
+          return true;
+        }
+        const auto& mine = line.Patches;
+        const auto& theirs = features.Lines[points.Owner[p]].Patches;
+        return std::find_first_of(mine.begin(), mine.end(), theirs.begin(), theirs.end()) !=
+          mine.end();
+      };
       for (std::size_t j = 0; j + 1 < ids.size();)
       {
         // The host vertices strictly between the chord's two ends.
@@ -485,84 +569,25 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
           path.emplace_back(host.GetPoint(line.Vertices[k]));
           grow(path.back());
         }
-        // Only a point of a line that bounds a patch with this one (or a
-        // corner) can make that patch's boundary cross itself.
-        auto sharePatch = [&](vtkIdType p)
-        {
-          if (points.Kind[p] != vtkRemeshPointKind::Line)
-          {
-            return true;
-          }
-          const auto& mine = line.Patches;
-          const auto& theirs = features.Lines[points.Owner[p]].Patches;
-          return std::find_first_of(mine.begin(), mine.end(), theirs.begin(), theirs.end()) !=
-            mine.end();
-        };
         // A point within h/100 of the host path touches the line (two lines
         // that nearly meet) rather than lies across the chord: a split
         // there would put two points on top of each other.
-        auto touches = [&](const Vec& x)
-        {
-          Vec previous = a;
-          auto near = [&](const Vec& p, const Vec& q)
+        const bool enclosed = buckets.Any(low, high,
+          [&](vtkIdType p)
           {
-            const Vec d = q - p;
-            const double d2 = d.Dot(d);
-            const double t = d2 > 0.0 ? std::min(1.0, std::max(0.0, (x - p).Dot(d) / d2)) : 0.0;
-            return (x - (p + d * t)).Norm() < 0.01 * h;
-          };
-          for (const Vec& v : path)
-          {
-            if (near(previous, v))
-            {
-              return true;
-            }
-            previous = v;
-          }
-          return near(previous, b);
-        };
-        bool enclosed = false;
-        const Vec lo(std::floor(low.x / h), std::floor(low.y / h), std::floor(low.z / h));
-        const Vec hi(std::floor(high.x / h), std::floor(high.y / h), std::floor(high.z / h));
-        for (double cx = lo.x; cx <= hi.x && !enclosed; ++cx)
-        {
-          for (double cy = lo.y; cy <= hi.y && !enclosed; ++cy)
-          {
-            for (double cz = lo.z; cz <= hi.z && !enclosed; ++cz)
-            {
-              const auto found = cells.find(key(Vec((cx + 0.5) * h, (cy + 0.5) * h, (cz + 0.5) * h)));
-              if (found == cells.end())
-              {
-                continue;
-              }
-              for (vtkIdType p : found->second)
-              {
-                const Vec x(points.GetPoint(p));
-                if (p != ids[j] && p != ids[j + 1] && sharePatch(p) && InLens(a, b, path, x) &&
-                  !touches(x))
-                {
-                  enclosed = true;
-                  break;
-                }
-              }
-            }
-          }
-        }
-        if (!enclosed)
-        {
-          ++j;
-          continue;
-        }
+            const Vec x(points.GetPoint(p));
+            return p != ids[j] && p != ids[j + 1] && sharesPatch(p) && InLens(a, b, path, x) &&
+              !NearPath(a, b, path, x, 0.01 * h);
+          });
         // Split at the path's vertex farthest from the chord (none within
         // h/100 of the chord's ends, which would double a point).
         const Vec u = (b - a).Unit();
         std::size_t farthest = 0;
         double most = -1.0;
-        for (std::size_t k = first; k <= last; ++k)
+        for (std::size_t k = first; k <= last && enclosed; ++k)
         {
           const Vec& v = path[k - first];
-          const Vec e = v - a;
-          const double off = (e - u * e.Dot(u)).Norm();
+          const double off = ((v - a) - u * (v - a).Dot(u)).Norm();
           if (off > most && (v - a).Norm() >= 0.01 * h && (v - b).Norm() >= 0.01 * h)
           {
             most = off;
@@ -581,7 +606,7 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
           vtkRemeshPointKind::Line, static_cast<vtkIdType>(l));
         ids.insert(ids.begin() + static_cast<std::ptrdiff_t>(j + 1), added);
         at.insert(at.begin() + static_cast<std::ptrdiff_t>(j + 1), static_cast<double>(farthest));
-        cells[key(Vec(points.GetPoint(added)))].push_back(added);
+        buckets.Add(added, Vec(points.GetPoint(added)));
         ++splits;
         again = true; // the new point may lie in another line's chord
       }
