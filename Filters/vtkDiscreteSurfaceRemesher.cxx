@@ -391,6 +391,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
 
   // 6. Assembly: points, triangles, data interpolated from the host.
   timer->StartTimer();
+  // Triangles that a corner forces (in a sector narrower than 25 degrees
+  // between two of its lines), while the line points still have their ids.
+  const std::vector<char> forced =
+    vtkRemeshAssembly::InNarrowCornerSector(points, triangles, linePoints, 25.0);
   vtkRemeshAssembly::DropUnusedPoints(points, triangles);
   // Every patch kept its own topology; the whole can still differ where
   // patches touch at a point only (a pinch, a non-manifold vertex on no line).
@@ -428,7 +432,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   assembly.GenerateHostFaceIds = this->GenerateHostFaceIds;
   assembly.Execute(
     input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost, output);
-  const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h);
+  const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h, &forced);
   const double localBand = EdgesInLocalBand(points, triangles, size);
   timer->StopTimer();
 
@@ -454,6 +458,8 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "MaximumAngleAwayFromCorners", quality.MaximumAngleAwayFromCorners },
     { "SmallAngleTriangles", static_cast<double>(quality.SmallAngleTriangles) },
     { "SmallAngleTrianglesAtCorners", static_cast<double>(quality.SmallAngleTrianglesAtCorners) },
+    { "MinimumAngleUnforced", quality.MinimumAngleUnforced },
+    { "SmallAngleTrianglesForced", static_cast<double>(quality.SmallAngleTrianglesForced) },
     { "FrontNewPoints", static_cast<double>(frontCounts.NewPoints) },
     { "FrontExistingPoints", static_cast<double>(frontCounts.ExistingPoints) },
     { "FrontRetries", static_cast<double>(frontCounts.Retries) },

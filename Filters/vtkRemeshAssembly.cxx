@@ -18,6 +18,7 @@
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -26,6 +27,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <map>
 
 //------------------------------------------------------------------------------
 void vtkRemeshAssembly::Execute(vtkPolyData* input,
@@ -206,9 +209,102 @@ std::vector<std::array<vtkIdType, 2>> vtkRemeshAssembly::Edges(
 }
 
 //------------------------------------------------------------------------------
+std::vector<char> vtkRemeshAssembly::InNarrowCornerSector(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles,
+  const vtkRemeshLinePoints& lines,
+  double degrees)
+{
+  const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
+  std::vector<char> narrow(static_cast<std::size_t>(n), 0);
+  std::set<std::pair<vtkIdType, vtkIdType>> lineEdges;
+  for (const auto& line : lines.Points)
+  {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      lineEdges.insert(std::minmax(line[i], line[i + 1]));
+    }
+  }
+  // The triangles round each corner point, with their angle there.
+  std::map<vtkIdType, std::vector<std::pair<vtkIdType, double>>> around;
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType v = triangles[3 * t + k];
+      if (points.Kind[v] != vtkRemeshPointKind::Corner)
+      {
+        continue;
+      }
+      const double* x = points.GetPoint(v);
+      const double* a = points.GetPoint(triangles[3 * t + (k + 1) % 3]);
+      const double* b = points.GetPoint(triangles[3 * t + (k + 2) % 3]);
+      double u[3] = { a[0] - x[0], a[1] - x[1], a[2] - x[2] };
+      double w[3] = { b[0] - x[0], b[1] - x[1], b[2] - x[2] };
+      double c[3];
+      vtkMath::Cross(u, w, c);
+      around[v].emplace_back(t, std::atan2(vtkMath::Norm(c), vtkMath::Dot(u, w)) * 180.0 / vtkMath::Pi());
+    }
+  }
+  std::vector<std::size_t> parent;
+  for (const auto& corner : around)
+  {
+    const vtkIdType v = corner.first;
+    const auto& fan = corner.second;
+    parent.resize(fan.size());
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      parent[i] = i;
+    }
+    auto root = [&](std::size_t i)
+    {
+      while (parent[i] != i)
+      {
+        i = parent[i] = parent[parent[i]];
+      }
+      return i;
+    };
+    // Triangles of the fan that share an edge from v that is no line edge
+    // (and no third triangle) are in one sector.
+    std::map<vtkIdType, std::vector<std::size_t>> byOther;
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType other = triangles[3 * fan[i].first + k];
+        if (other != v)
+        {
+          byOther[other].push_back(i);
+        }
+      }
+    }
+    for (const auto& edge : byOther)
+    {
+      if (edge.second.size() == 2 && !lineEdges.count(std::minmax(v, edge.first)))
+      {
+        parent[root(edge.second[0])] = root(edge.second[1]);
+      }
+    }
+    std::map<std::size_t, double> sector;
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      sector[root(i)] += fan[i].second;
+    }
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      if (sector[root(i)] < degrees)
+      {
+        narrow[fan[i].first] = 1;
+      }
+    }
+  }
+  return narrow;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints& points,
   const std::vector<vtkIdType>& triangles,
-  double h)
+  double h,
+  const std::vector<char>* forcedFlags)
 {
   Quality quality;
   const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
@@ -223,6 +319,9 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
   vtkIdType low = 0;
   quality.MinimumAngleAwayFromCorners = 180.0;
   quality.MaximumAngleAwayFromCorners = 0.0;
+  quality.MinimumAngleUnforced = 180.0;
+  const std::vector<char> none;
+  const std::vector<char>& forced = forcedFlags ? *forcedFlags : none;
   for (vtkIdType t = 0; t < n; ++t)
   {
     const double* x[3];
@@ -273,10 +372,16 @@ vtkRemeshAssembly::Quality vtkRemeshAssembly::Measure(const vtkRemeshMeshPoints&
       quality.MinimumAngleAwayFromCorners = std::min(quality.MinimumAngleAwayFromCorners, smallest);
       quality.MaximumAngleAwayFromCorners = std::max(quality.MaximumAngleAwayFromCorners, largest);
     }
+    const bool isForced = static_cast<std::size_t>(t) < forced.size() && forced[t];
+    if (!isForced)
+    {
+      quality.MinimumAngleUnforced = std::min(quality.MinimumAngleUnforced, smallest);
+    }
     if (smallest < 25.0)
     {
       ++quality.SmallAngleTriangles;
       quality.SmallAngleTrianglesAtCorners += atCorner ? 1 : 0;
+      quality.SmallAngleTrianglesForced += isForced ? 1 : 0;
     }
   }
   quality.MeanQuality = sum / static_cast<double>(n);

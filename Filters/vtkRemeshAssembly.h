@@ -43,6 +43,14 @@ public:
     double MaximumAngleAwayFromCorners = 0.0;
     vtkIdType SmallAngleTriangles = 0;          ///< smallest angle below 25 degrees
     vtkIdType SmallAngleTrianglesAtCorners = 0; ///< of those, the ones with a corner point
+    /// Smallest angle of the triangles that no corner forces (degrees): a
+    /// triangle is forced when it lies in a sector of a corner (the
+    /// triangles round the corner between two of its lines) narrower than
+    /// 25 degrees, which no triangulation can fill with larger angles.
+    /// Needs the flags of InNarrowCornerSector (Measure with `forced`);
+    /// else the smallest angle.
+    double MinimumAngleUnforced = 0.0;
+    vtkIdType SmallAngleTrianglesForced = 0; ///< small-angle triangles in such sectors
   };
 
   bool PointsDouble = true;
@@ -70,10 +78,20 @@ public:
   /// count.
   static std::vector<std::array<vtkIdType, 2>> Edges(const std::vector<vtkIdType>& triangles);
 
-  /// Shape measures of a triangulation; edges judged against size h.
+  /// Shape measures of a triangulation; edges judged against size h;
+  /// `forced` flags the triangles that a corner forces (InNarrowCornerSector).
   static Quality Measure(const vtkRemeshMeshPoints& points,
     const std::vector<vtkIdType>& triangles,
-    double h);
+    double h,
+    const std::vector<char>* forced = nullptr);
+
+  /// Per triangle: whether it lies in a sector of a corner point narrower
+  /// than `degrees` (the triangles round the corner between two line edges,
+  /// or a boundary).
+  static std::vector<char> InNarrowCornerSector(const vtkRemeshMeshPoints& points,
+    const std::vector<vtkIdType>& triangles,
+    const vtkRemeshLinePoints& lines,
+    double degrees);
 };
 
 #endif

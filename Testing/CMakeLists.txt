@@ -17,6 +17,7 @@ set(test_sources
   Cxx/RemeshTestChecks.cxx
   Cxx/RemeshTestShapes.cxx
   Cxx/TestDiscreteSurfaceRemesher.cxx
+  Cxx/TestRemeshAssembly.cxx
   Cxx/TestRemeshCornerInsertion.cxx
   Cxx/TestRemeshEdgeSet.cxx
   Cxx/TestRemeshFeatureDetection.cxx

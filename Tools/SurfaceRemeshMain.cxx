@@ -594,6 +594,9 @@ int main(int argc, char* argv[])
       report.Set("quality", "small_angle_triangles", count("SmallAngleTriangles"));
       report.Set(
         "quality", "small_angle_triangles_at_corners", count("SmallAngleTrianglesAtCorners"));
+      report.Set("quality", "minimum_angle_unforced", count("MinimumAngleUnforced"));
+      report.Set(
+        "quality", "small_angle_triangles_forced", count("SmallAngleTrianglesForced"));
       report.Set("sizing", "adaptive", count("SizeAdaptive") > 0.0 ? "on" : "off");
       report.Set("sizing", "chord_error", options.ChordError);
       report.Set("sizing", "curvature_angle", options.CurvatureAngle);

@@ -50,7 +50,12 @@ meanQ       quality.mean_quality (report).
 minAng      quality.minimum_angle in degrees (report).
 minAngNC    quality.minimum_angle_away_from_corners: the same over triangles
             with no corner point (at a corner the input's angle may force less).
-maxAng      quality.maximum_angle in degrees (report).
+minAngUF    quality.minimum_angle_unforced: the same over triangles that no
+            corner forces (a corner forces the triangles of a sector between
+            two of its lines narrower than 25 degrees; the issue's measure,
+            stricter than minAngNC).
+maxAng      quality.maximum_angle in degrees (report): no corner forces an
+            angle above 130 degrees (a wide sector can always be split).
 maxAngNC    quality.maximum_angle_away_from_corners: the same over triangles
             with no corner point.
 q<0.5       quality.low_quality_fraction: fraction of triangles with q < 0.5.
@@ -749,6 +754,7 @@ COLUMNS = [  # header, width, row -> text
     ("meanQ", 6, lambda r: fmt(r.get("mean_quality"), "%.3f")),
     ("minAng", 6, lambda r: fmt(r.get("minimum_angle"), "%.1f")),
     ("minAngNC", 8, lambda r: fmt(r.get("minimum_angle_away_from_corners"), "%.1f")),
+    ("minAngUF", 8, lambda r: fmt(r.get("minimum_angle_unforced"), "%.1f")),
     ("maxAng", 6, lambda r: fmt(r.get("maximum_angle"), "%.1f")),
     ("maxAngNC", 8, lambda r: fmt(r.get("maximum_angle_away_from_corners"), "%.1f")),
     ("q<0.5", 6, lambda r: fmt(r.get("low_quality_fraction"), "%.4f")),
@@ -870,7 +876,8 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
                 "edges_in_local_band",
                 "target_edge_length", "minimum_angle_away_from_corners",
                 "maximum_angle_away_from_corners", "small_angle_triangles",
-                "small_angle_triangles_at_corners"):
+                "small_angle_triangles_at_corners", "minimum_angle_unforced",
+                "small_angle_triangles_forced"):
         row[key] = quality.get(key)
     seconds = sum(timings.get(key, 0.0) for key in SPEED_TIMINGS)
     if row["triangles"] is not None and seconds > 0:
@@ -1083,6 +1090,8 @@ def main(argv=None):
         return pick(values) if values else None
 
     for key, pick, label in (("minimum_angle_away_from_corners", min, "min angle away from corners"),
+                             ("minimum_angle_unforced", min, "min angle no corner forces"),
+                             ("maximum_angle", max, "max angle"),
                              ("maximum_angle_away_from_corners", max, "max angle away from corners"),
                              ("low_quality_fraction", max, "fraction q<0.5"),
                              ("edges_in_band", min, "edges in band"),

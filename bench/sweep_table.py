@@ -47,6 +47,8 @@ def main(argv=None):
         ("min angle", lambda r: fmt(r.get("minimum_angle"), "%.1f")),
         ("min away from corners", lambda r: fmt(r.get("minimum_angle_away_from_corners"), "%.1f")),
         ("max away from corners", lambda r: fmt(r.get("maximum_angle_away_from_corners"), "%.1f")),
+        ("min unforced", lambda r: fmt(r.get("minimum_angle_unforced"), "%.1f")),
+        ("max angle", lambda r: fmt(r.get("maximum_angle"), "%.1f")),
         ("in band", lambda r: fmt(r.get("edges_in_band"), "%.3f")),
         ("d out/h", lambda r: fmt(r.get("dmax_h"), "%.2g")),
         ("d mean/h", lambda r: fmt(r.get("dmean_h"), "%.2g")),

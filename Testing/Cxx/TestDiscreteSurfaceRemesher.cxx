@@ -372,6 +372,9 @@ TEST(DiscreteSurfaceRemesher, ImprovementRaisesShapeAndKeepsPointsOnTheSurface)
   const auto box = Remesh(cube, 0.08, 5);
   ExpectValidClosedMesh(box, cube, 2);
   EXPECT_GT(box.Count("MinimumAngleAwayFromCorners"), 25.0);
+  // The cube's corners are three sectors of 90 degrees: none forces an angle.
+  EXPECT_EQ(box.Count("SmallAngleTrianglesForced"), 0.0);
+  EXPECT_EQ(box.Count("MinimumAngleUnforced"), box.Count("MinimumAngle"));
   // Every point lies exactly on a face of the cube (moves stay on the host).
   for (vtkIdType p = 0; p < box.Mesh->GetNumberOfPoints(); ++p)
   {
