@@ -27,8 +27,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <map>
+#include <set>
 
 //------------------------------------------------------------------------------
 void vtkRemeshAssembly::Execute(vtkPolyData* input,

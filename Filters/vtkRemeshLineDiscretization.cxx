@@ -517,10 +517,21 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
   {
     return 0;
   }
+  // Lines given up before the discretisation (dangling ridges pruned,
+  // ridges round small patches suppressed) no longer own their edges; their
+  // points bound no patch.
+  auto kept = [&](std::size_t l)
+  {
+    const auto& edges = features.Lines[l].Edges;
+    return !edges.empty() && features.EdgeLine[edges.front()] == static_cast<vtkIdType>(l);
+  };
   PointBuckets buckets(h);
   for (vtkIdType p = 0; p < points.GetNumberOfPoints(); ++p)
   {
-    buckets.Add(p, Vec(points.GetPoint(p)));
+    if (points.Kind[p] != vtkRemeshPointKind::Line || kept(static_cast<std::size_t>(points.Owner[p])))
+    {
+      buckets.Add(p, Vec(points.GetPoint(p)));
+    }
   }
   vtkIdType splits = 0;
   std::vector<Vec> path;
@@ -529,6 +540,10 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
     again = false;
     for (std::size_t l = 0; l < features.Lines.size(); ++l)
     {
+      if (!kept(l))
+      {
+        continue;
+      }
       const auto& line = features.Lines[l];
       auto& ids = result.Points[l];
       auto& at = along[l];
