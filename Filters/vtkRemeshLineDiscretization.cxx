@@ -92,68 +92,103 @@ std::size_t FarthestFromChord(
 }
 
 //------------------------------------------------------------------------------
-// Whether x lies in the region that the chord from a to b and the host path
-// between them (the polygon a, path..., b) enclose, seen in the plane of the
-// chord and the path's farthest vertex; points farther off that plane than
-// the path's bend are not in it.
-bool InLens(const vtkRemeshVector& a,
+// The vertex of `path` farthest from the line through a and b (its index;
+// path.size() if there is none) and that distance in `off`; vertices closer
+// than `keepAway` to a or b are passed over.
+std::size_t FarthestOffChord(const vtkRemeshVector& a,
   const vtkRemeshVector& b,
   const std::vector<vtkRemeshVector>& path,
-  const vtkRemeshVector& x)
+  double keepAway,
+  double& off)
 {
   using Vec = vtkRemeshVector;
-  const Vec d = b - a;
-  const double length = d.Norm();
-  if (!(length > 0.0))
+  const Vec u = (b - a).Unit();
+  std::size_t farthest = path.size();
+  off = -1.0;
+  for (std::size_t k = 0; k < path.size(); ++k)
   {
-    return false;
-  }
-  const Vec u = d * (1.0 / length);
-  double bend = 0.0;
-  Vec across(0, 0, 0);
-  for (const Vec& v : path)
-  {
-    const Vec e = (v - a) - u * (v - a).Dot(u);
-    if (e.Norm() > bend)
+    const Vec e = path[k] - a;
+    const double distance = (e - u * e.Dot(u)).Norm();
+    if (distance > off && e.Norm() >= keepAway && (path[k] - b).Norm() >= keepAway)
     {
-      bend = e.Norm();
-      across = e;
+      off = distance;
+      farthest = k;
     }
   }
-  if (!(bend > 1e-9 * length))
-  {
-    return false; // a straight path: no region
-  }
-  const Vec w = across * (1.0 / bend);
-  const Vec n = u.Cross(w);
-  const Vec r = x - a;
-  if (std::fabs(r.Dot(n)) > bend || r.Dot(w) <= 1e-9 * length)
-  {
-    return false;
-  }
-  // Crossings of the polygon's edges by the ray from x along +u.
-  const double px = r.Dot(u), py = r.Dot(w);
-  bool inside = false;
-  auto crossing = [&](const Vec& p, const Vec& q)
-  {
-    const double p1 = (p - a).Dot(u), p2 = (p - a).Dot(w);
-    const double q1 = (q - a).Dot(u), q2 = (q - a).Dot(w);
-    if ((p2 > py) != (q2 > py))
-    {
-      const double at = p1 + (py - p2) * (q1 - p1) / (q2 - p2);
-      inside = at > px ? !inside : inside;
-    }
-  };
-  Vec previous = a;
-  for (const Vec& v : path)
-  {
-    crossing(previous, v);
-    previous = v;
-  }
-  crossing(previous, b);
-  crossing(b, a);
-  return inside;
+  return farthest;
 }
+
+//------------------------------------------------------------------------------
+// The region that the chord from a to b and the host path between them (the
+// polygon a, path..., b) enclose, seen in the plane of the chord and the
+// path's farthest vertex (its frame found once per chord); points farther
+// off that plane than the path's bend are not in it.
+class Lens
+{
+public:
+  using Vec = vtkRemeshVector;
+  Lens(const Vec& a, const Vec& b, const std::vector<Vec>& path)
+    : A(a)
+    , B(b)
+    , Path(path)
+  {
+    this->Length = (b - a).Norm();
+    if (!(this->Length > 0.0))
+    {
+      return;
+    }
+    this->U = (b - a) * (1.0 / this->Length);
+    const std::size_t farthest = FarthestOffChord(a, b, path, 0.0, this->Bend);
+    if (farthest == path.size() || !(this->Bend > 1e-9 * this->Length))
+    {
+      return; // a straight path: no region
+    }
+    const Vec e = path[farthest] - a;
+    this->W = (e - this->U * e.Dot(this->U)) * (1.0 / this->Bend);
+    this->N = this->U.Cross(this->W);
+    this->Open = true;
+  }
+
+  bool Contains(const Vec& x) const
+  {
+    const Vec r = x - this->A;
+    if (!this->Open || std::fabs(r.Dot(this->N)) > this->Bend ||
+      r.Dot(this->W) <= 1e-9 * this->Length)
+    {
+      return false;
+    }
+    // Crossings of the polygon's edges by the ray from x along +U.
+    const double px = r.Dot(this->U), py = r.Dot(this->W);
+    bool inside = false;
+    auto crossing = [&](const Vec& p, const Vec& q)
+    {
+      const double p1 = (p - this->A).Dot(this->U), p2 = (p - this->A).Dot(this->W);
+      const double q1 = (q - this->A).Dot(this->U), q2 = (q - this->A).Dot(this->W);
+      if ((p2 > py) != (q2 > py))
+      {
+        const double at = p1 + (py - p2) * (q1 - p1) / (q2 - p2);
+        inside = at > px ? !inside : inside;
+      }
+    };
+    Vec previous = this->A;
+    for (const Vec& v : this->Path)
+    {
+      crossing(previous, v);
+      previous = v;
+    }
+    crossing(previous, this->B);
+    crossing(this->B, this->A);
+    return inside;
+  }
+
+private:
+  Vec A, B;
+  const std::vector<Vec>& Path;
+  double Length = 0.0;
+  double Bend = 0.0;
+  Vec U{ 0, 0, 0 }, W{ 0, 0, 0 }, N{ 0, 0, 0 };
+  bool Open = false; ///< the path bends away from the chord
+};
 
 //------------------------------------------------------------------------------
 // Whether x lies within `tolerance` of the polyline a, path..., b.
@@ -221,13 +256,9 @@ public:
 
 private:
   long Cell(double v) const { return static_cast<long>(std::floor(v / this->Width)); }
-  static std::uint64_t Key(long i, long j, long k)
-  {
-    // 21 bits per axis; far cells may share a key, which only adds candidates.
-    const std::uint64_t mask = 0x1FFFFF;
-    return (static_cast<std::uint64_t>(i) & mask) | ((static_cast<std::uint64_t>(j) & mask) << 21) |
-      ((static_cast<std::uint64_t>(k) & mask) << 42);
-  }
+  // The size grid's packing (21 bits per axis): far cells may share a key,
+  // which only adds candidates.
+  static std::uint64_t Key(long i, long j, long k) { return vtkRemeshSizeGrid::Key(i, j, k); }
   double Width;
   std::unordered_map<std::uint64_t, std::vector<vtkIdType>> Cells;
 };
@@ -587,33 +618,25 @@ vtkIdType vtkRemeshLineDiscretization::SplitChordsAroundPoints(const vtkRemeshHo
         // A point within h/100 of the host path touches the line (two lines
         // that nearly meet) rather than lies across the chord: a split
         // there would put two points on top of each other.
+        const Lens lens(a, b, path);
         const bool enclosed = buckets.Any(low, high,
           [&](vtkIdType p)
           {
             const Vec x(points.GetPoint(p));
-            return p != ids[j] && p != ids[j + 1] && sharesPatch(p) && InLens(a, b, path, x) &&
+            return p != ids[j] && p != ids[j + 1] && sharesPatch(p) && lens.Contains(x) &&
               !NearPath(a, b, path, x, 0.01 * h);
           });
         // Split at the path's vertex farthest from the chord (none within
         // h/100 of the chord's ends, which would double a point).
-        const Vec u = (b - a).Unit();
-        std::size_t farthest = 0;
-        double most = -1.0;
-        for (std::size_t k = first; k <= last && enclosed; ++k)
-        {
-          const Vec& v = path[k - first];
-          const double off = ((v - a) - u * (v - a).Dot(u)).Norm();
-          if (off > most && (v - a).Norm() >= 0.01 * h && (v - b).Norm() >= 0.01 * h)
-          {
-            most = off;
-            farthest = k;
-          }
-        }
-        if (most < 0.0)
+        double off = 0.0;
+        const std::size_t onPath =
+          enclosed ? FarthestOffChord(a, b, path, 0.01 * h, off) : path.size();
+        if (onPath == path.size())
         {
           ++j;
           continue;
         }
+        const std::size_t farthest = first + onPath;
         vtkIdType face;
         double bary[3];
         LocateOnEdge(host, line.Edges[farthest], line.Vertices[farthest], 0.0, face, bary);
