@@ -23,12 +23,12 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostSurface.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 //------------------------------------------------------------------------------
 void vtkRemeshAssembly::Execute(vtkPolyData* input,
@@ -216,12 +216,12 @@ std::vector<char> vtkRemeshAssembly::InNarrowCornerSector(const vtkRemeshMeshPoi
 {
   const vtkIdType n = static_cast<vtkIdType>(triangles.size() / 3);
   std::vector<char> narrow(static_cast<std::size_t>(n), 0);
-  std::set<std::pair<vtkIdType, vtkIdType>> lineEdges;
+  vtkRemeshEdgeSet lineEdges;
   for (const auto& line : lines.Points)
   {
     for (std::size_t i = 0; i + 1 < line.size(); ++i)
     {
-      lineEdges.insert(std::minmax(line[i], line[i + 1]));
+      lineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(line[i], line[i + 1]));
     }
   }
   // The triangles round each corner point, with their angle there.
@@ -279,7 +279,8 @@ std::vector<char> vtkRemeshAssembly::InNarrowCornerSector(const vtkRemeshMeshPoi
     }
     for (const auto& edge : byOther)
     {
-      if (edge.second.size() == 2 && !lineEdges.count(std::minmax(v, edge.first)))
+      if (edge.second.size() == 2 &&
+        !lineEdges.Contains(vtkRemeshEdgeSet::UndirectedKey(v, edge.first)))
       {
         parent[root(edge.second[0])] = root(edge.second[1]);
       }
