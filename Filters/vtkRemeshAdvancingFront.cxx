@@ -20,7 +20,9 @@
  *       edge) and that are near the tangent plane; the close ones before
  *       the new point;
  *   F8  a candidate c is accepted if the triangle (a, b, c) faces along n, has
- *       angles within the current bounds, its new sides cross no front side and
+ *       angles within the current bounds (the new point on a line side
+ *       shorter than 0.57 r, whose ideal apex is below 33 degrees, down
+ *       to 0.9 of that apex), its new sides cross no front side and
  *       it holds no front point, all in 2D in the frame (t, d); a new point
  *       must also keep 0.5 r from front points and 0.3 r from front sides;
  *       the triangle must lie near the host and face along its normal at its
@@ -1104,7 +1106,17 @@ bool Front::Valid(int a,
       smallestCos = std::min(smallestCos, cosine);
     }
   }
-  if (largestCos > this->CosSmallest[level] || smallestCos < this->CosLargest[level])
+  // The new point on a side much shorter than the size sits 2 L away
+  // (F6), where the ideal triangle's apex is 2 asin(1/4) = 29 degrees: the
+  // bound admits a little less than the ideal triangle's smallest angle, or
+  // a short side would take an existing point at a worse angle first.
+  double cosSmallest = this->CosSmallest[level];
+  if (c < 0 && this->IsLineEdge(this->Locals[a].Global, this->Locals[b].Global))
+  {
+    const double half = std::min(1.0, 0.5 * (bx - ax).Norm() / r);
+    cosSmallest = std::max(cosSmallest, std::cos(0.9 * 2.0 * std::asin(half)));
+  }
+  if (largestCos > cosSmallest || smallestCos < this->CosLargest[level])
   {
     return false;
   }

@@ -350,6 +350,13 @@ vtkSmartPointer<vtkPolyData> RoofWithSliverHole()
   return Make(coordinates, faces);
 }
 
+vtkSmartPointer<vtkPolyData> GableWithShortTop(double top)
+{
+  const double half = 0.5 * top;
+  return Make({ 0, 0, 0, 2, 0, 0, 2, 1, 0, 1 + half, 3, 0, 1 - half, 3, 0, 0, 1, 0 },
+    { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 3, 4 }, { 0, 4, 5 } });
+}
+
 vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap)
 {
   std::vector<double> radii;

@@ -77,6 +77,11 @@ vtkSmartPointer<vtkPolyData> RoofWithSliverHole();
 /// lines: the arc runs beside the circle, closer than a chord of size h
 /// sags when gap < h^2 / 8.
 vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap);
+/// Flat convex gable in z = 0, facing +z: a 2 x 1 rectangle under a roof
+/// whose two slopes rise to y = 3 and end at a flat top of width `top`
+/// (the boundary turns 63 degrees at each end of it: two corners joined
+/// by one short line).
+vtkSmartPointer<vtkPolyData> GableWithShortTop(double top);
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

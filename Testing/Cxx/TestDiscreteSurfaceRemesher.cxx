@@ -485,6 +485,29 @@ TEST(DiscreteSurfaceRemesher, AOneFaceHoleBetweenTwoCornersStaysOpen)
   EXPECT_EQ(holeEdges, 3);
 }
 
+TEST(DiscreteSurfaceRemesher, AShortLineBetweenTwoCornersGetsItsOwnTriangle)
+{
+  // The gable's top is a line of 0.05 between two corners of 116.6 degrees;
+  // at h = 0.13 to 0.2 its side is the shortest of the front, whose new
+  // point then sits 2 L away at an apex of 29 degrees. Level 0's bound of
+  // 30 degrees must admit that triangle, or the side takes the next line
+  // point at the next level (measured 15.4-21.8 degrees without).
+  auto gable = RemeshTestShapes::GableWithShortTop(0.05);
+  for (double h : { 0.13, 0.17, 0.2 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(gable);
+    remesher->SetTargetEdgeLength(h);
+    remesher->SetSmoothingIterations(2);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+    EXPECT_EQ(result.Count("SmallAngleTrianglesForced"), 0.0) << "h = " << h;
+    EXPECT_GT(result.Count("MinimumAngleUnforced"), 25.0) << "h = " << h;
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
 {
   // The arc of the disc runs 0.02 (or 0.1) outside the circle; at h = 0.5
