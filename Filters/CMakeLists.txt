@@ -17,6 +17,7 @@ set(private_classes
   vtkRemeshLinePruning
   vtkRemeshLineSmoothing
   vtkRemeshLocalRemesher
+  vtkRemeshMoveGuard
   vtkRemeshPatchMeshing
   vtkRemeshPatchRecovery
   vtkRemeshSelfIntersection

@@ -22,6 +22,7 @@
 #include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshLinePruning.h"
 #include "vtkRemeshLineSmoothing.h"
+#include "vtkRemeshMoveGuard.h"
 #include "vtkRemeshLocalRemesher.h"
 #include "vtkRemeshPatchMeshing.h"
 #include "vtkRemeshSizeFromGeometry.h"
@@ -320,12 +321,16 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshImprovement::Counts improved =
     improvement.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
   // Line points slide along their lines where needles sit between two lines,
-  // then the points next to them follow once more.
+  // then the points next to them follow once more; the moves that made two
+  // triangles intersect (a line point slid past the other sheet of a thin
+  // part) are undone.
   std::vector<char> nearMoved;
+  const vtkRemeshMeshPoints beforeLineMoves = points;
   const vtkIdType lineMoves = this->SmoothingIterations > 0
     ? vtkRemeshLineSmoothing().Execute(
         host, stages.Features, linePoints, triangles, points, &nearMoved)
     : 0;
+  vtkRemeshMoveGuard::Counts guarded;
   if (lineMoves > 0)
   {
     vtkRemeshImprovement again;
@@ -336,6 +341,15 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     improved.Swaps += more.Swaps;
     improved.Moves += more.Moves;
     improved.Collapses += more.Collapses;
+    std::vector<char> moved(static_cast<std::size_t>(points.GetNumberOfPoints()), 0);
+    for (vtkIdType p = 0; p < points.GetNumberOfPoints(); ++p)
+    {
+      moved[p] = std::equal(points.X.begin() + 3 * p, points.X.begin() + 3 * p + 3,
+                   beforeLineMoves.X.begin() + 3 * p)
+        ? 0
+        : 1;
+    }
+    guarded = vtkRemeshMoveGuard().Execute(beforeLineMoves, triangles, moved, points);
   }
   // The host face under each triangle (for its cell data).
   for (std::size_t t = 0; t < triangles.size() / 3; ++t)
@@ -477,6 +491,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "ImprovementMoves", static_cast<double>(improved.Moves) },
     { "ImprovementCollapses", static_cast<double>(improved.Collapses) },
     { "ImprovementLineMoves", static_cast<double>(lineMoves) },
+    { "ImprovementUndoneMoves", static_cast<double>(guarded.Restored) },
     { "LocatorWalks", static_cast<double>(locatorCounts.Walks) },
     { "LocatorOctree", static_cast<double>(locatorCounts.Octree) },
     { "LocatorBruteForce", static_cast<double>(locatorCounts.BruteForce) },

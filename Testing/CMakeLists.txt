@@ -26,6 +26,7 @@ set(test_sources
   Cxx/TestRemeshHostSurface.cxx
   Cxx/TestRemeshLineSmoothing.cxx
   Cxx/TestRemeshLocalRemesher.cxx
+  Cxx/TestRemeshMoveGuard.cxx
   Cxx/TestRemeshPatchRecovery.cxx
   Cxx/TestRemeshSelfIntersection.cxx
   Cxx/TestRemeshSizeFromGeometry.cxx

@@ -647,6 +647,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "improvement_moves", count("ImprovementMoves"));
       report.Set("mesh", "improvement_collapses", count("ImprovementCollapses"));
       report.Set("mesh", "improvement_line_moves", count("ImprovementLineMoves"));
+      report.Set("mesh", "improvement_undone_moves", count("ImprovementUndoneMoves"));
       report.Set("mesh", "locator_walks", count("LocatorWalks"));
       report.Set("mesh", "locator_octree", count("LocatorOctree"));
       report.Set("mesh", "locator_brute_force", count("LocatorBruteForce"));

@@ -415,3 +415,36 @@ TEST(SharedData, TheNonOrientablePartsOfTheTruckAreMeshed)
   EXPECT_GT(result.Mesh->GetNumberOfCells(), 0);
   EXPECT_EQ(result.Mesh->GetNumberOfPolys(), result.Mesh->GetNumberOfCells());
 }
+
+TEST(SharedData, ALineSlidePastAThinPartIsUndone)
+{
+  // The Netgen plane at d/50 with a chord error of 0.2: where the front
+  // meshes a thin part from its host faces, line points slid along their
+  // lines made 9 pairs of triangles intersect (measured before the guard);
+  // the guard puts the moves back (4 points).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("aero/plane_netgen.stl", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetChordError(0.2); });
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  vtkPolyData* mesh = result.Mesh;
+  std::vector<double> points(3 * static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    mesh->GetPoint(p, points.data() + 3 * p);
+  }
+  std::vector<vtkIdType> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    mesh->GetCellPoints(cell, ids);
+    ASSERT_EQ(ids->GetNumberOfIds(), 3);
+    triangles.insert(triangles.end(), { ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+  }
+  EXPECT_EQ(vtkRemeshSelfIntersection().Execute(points, triangles).Pairs, 0);
+  EXPECT_GT(result.Count("ImprovementUndoneMoves"), 0.0);
+}

@@ -1,0 +1,177 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshMoveGuard.h"
+
+#include "vtkRemeshSelfIntersection.h"
+#include "vtkRemeshSizingField.h" // for vtkRemeshSizeGrid::Key
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <unordered_map>
+#include <utility>
+
+namespace
+{
+using Box = std::array<double, 6>;
+
+Box BoxOf(const std::vector<double>& x, const vtkIdType* ids)
+{
+  Box box{ { x[3 * ids[0]], x[3 * ids[0]], x[3 * ids[0] + 1], x[3 * ids[0] + 1], x[3 * ids[0] + 2],
+    x[3 * ids[0] + 2] } };
+  for (int k = 1; k < 3; ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      box[2 * c] = std::min(box[2 * c], x[3 * ids[k] + c]);
+      box[2 * c + 1] = std::max(box[2 * c + 1], x[3 * ids[k] + c]);
+    }
+  }
+  return box;
+}
+
+void Grow(Box& box, const Box& other)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    box[2 * c] = std::min(box[2 * c], other[2 * c]);
+    box[2 * c + 1] = std::max(box[2 * c + 1], other[2 * c + 1]);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints& before,
+  const std::vector<vtkIdType>& triangles,
+  std::vector<char>& moved,
+  vtkRemeshMeshPoints& points) const
+{
+  Counts counts;
+  const std::size_t count = triangles.size() / 3;
+  // The triangles of the moved points, with their boxes before and after.
+  std::vector<char> near(count, 0);
+  std::vector<Box> boxes;
+  double widest = 0.0;
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    if (!moved[ids[0]] && !moved[ids[1]] && !moved[ids[2]])
+    {
+      continue;
+    }
+    near[t] = 1;
+    Box box = BoxOf(points.X, ids);
+    Grow(box, BoxOf(before.X, ids));
+    for (int c = 0; c < 3; ++c)
+    {
+      widest = std::max(widest, box[2 * c + 1] - box[2 * c]);
+    }
+    boxes.push_back(box);
+  }
+  if (boxes.empty() || !(widest > 0.0))
+  {
+    return counts;
+  }
+  // Their boxes in a hash grid of cells as wide as the widest; every other
+  // triangle whose box (before or after) meets one of them joins the check.
+  const double origin[3] = { boxes[0][0], boxes[0][2], boxes[0][4] };
+  auto cellOf = [&](double v, int c) { return static_cast<long>(std::floor((v - origin[c]) / widest)); };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+  {
+    const Box& box = boxes[b];
+    for (long i = cellOf(box[0], 0); i <= cellOf(box[1], 0); ++i)
+      for (long j = cellOf(box[2], 1); j <= cellOf(box[3], 1); ++j)
+        for (long k = cellOf(box[4], 2); k <= cellOf(box[5], 2); ++k)
+          cells[vtkRemeshSizeGrid::Key(i, j, k)].push_back(b);
+  }
+  const double slack = 1e-9 * widest;
+  auto meets = [slack](const Box& a, const Box& b)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (a[2 * c] > b[2 * c + 1] + slack || b[2 * c] > a[2 * c + 1] + slack)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<vtkIdType> subset; // global triangle ids of the check
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    if (near[t])
+    {
+      subset.push_back(static_cast<vtkIdType>(t));
+      continue;
+    }
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    Box box = BoxOf(points.X, ids);
+    Grow(box, BoxOf(before.X, ids));
+    bool reached = false;
+    for (long i = cellOf(box[0], 0); i <= cellOf(box[1], 0) && !reached; ++i)
+      for (long j = cellOf(box[2], 1); j <= cellOf(box[3], 1) && !reached; ++j)
+        for (long k = cellOf(box[4], 2); k <= cellOf(box[5], 2) && !reached; ++k)
+        {
+          const auto found = cells.find(vtkRemeshSizeGrid::Key(i, j, k));
+          if (found == cells.end())
+          {
+            continue;
+          }
+          for (std::size_t b : found->second)
+          {
+            if (meets(box, boxes[b]))
+            {
+              reached = true;
+              break;
+            }
+          }
+        }
+    if (reached)
+    {
+      subset.push_back(static_cast<vtkIdType>(t));
+    }
+  }
+  std::vector<vtkIdType> corners;
+  corners.reserve(3 * subset.size());
+  for (vtkIdType t : subset)
+  {
+    corners.insert(corners.end(), triangles.begin() + 3 * t, triangles.begin() + 3 * t + 3);
+  }
+  vtkRemeshSelfIntersection intersection;
+  intersection.KeepAllPairs = true;
+  const auto pairsBefore = intersection.Execute(before.X, corners).Examples;
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    const auto pairs = intersection.Execute(points.X, corners).Examples;
+    std::vector<std::pair<vtkIdType, vtkIdType>> added;
+    std::set_difference(pairs.begin(), pairs.end(), pairsBefore.begin(), pairsBefore.end(),
+      std::back_inserter(added));
+    counts.Pairs += static_cast<vtkIdType>(added.size());
+    for (const auto& pair : added)
+    {
+      for (const vtkIdType local : { pair.first, pair.second })
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType p = corners[3 * local + k];
+          if (!moved[p])
+          {
+            continue;
+          }
+          std::copy(before.X.begin() + 3 * p, before.X.begin() + 3 * p + 3, points.X.begin() + 3 * p);
+          std::copy(before.Bary.begin() + 3 * p, before.Bary.begin() + 3 * p + 3,
+            points.Bary.begin() + 3 * p);
+          points.HostFace[p] = before.HostFace[p];
+          moved[p] = 0;
+          ++counts.Restored;
+          changed = true;
+        }
+      }
+    }
+  }
+  return counts;
+}
