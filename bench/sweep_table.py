@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Markdown tables of a remesh sweep's figures, per file and size.
 
-    /usr/bin/python3 bench/sweep_table.py SWEEP.json [--timings]
+    /usr/bin/python3 bench/sweep_table.py SWEEP.json [--timings | --criteria]
 
 SWEEP.json is what ``bench/remesh_sweep.py --json SWEEP.json`` writes. One
 row per run: the issue's figures (mean quality, low-quality fraction, smallest
@@ -33,13 +33,57 @@ def report_distance(row, kind):
     return None if None in values else max(values)
 
 
+# The remesher issue's criteria, each (name, test of one valid run's row or
+# None where it does not apply). Distances are the report's, sampled over
+# the areas of both surfaces (the vertex-sampled ones of the sweep are 0 out
+# to in by construction: every output point lies on the input).
+CRITERIA = (
+    ("mean q >= 0.98", lambda r, q: q["mean_quality"] >= 0.98),
+    ("q < 0.5 on at most 0.2%", lambda r, q: q["low_quality_fraction"] <= 0.002),
+    ("no unforced angle below 25", lambda r, q: q["minimum_angle_unforced"] >= 25.0),
+    ("no angle above 130", lambda r, q: q["maximum_angle"] <= 130.0),
+    ("edges in band >= 95%", lambda r, q: q["edges_in_band"] >= 0.95),
+    ("recall >= 0.995", lambda r, q: None if r.get("feature_recall") is None
+     else r["feature_recall"] >= 0.995),
+    ("precision >= 0.98", lambda r, q: None if r.get("feature_precision") is None
+     else r["feature_precision"] >= 0.98),
+    ("recall and precision", lambda r, q: None if r.get("feature_recall") is None or
+     r.get("feature_precision") is None
+     else r["feature_recall"] >= 0.995 and r["feature_precision"] >= 0.98),
+    ("two-sided mean distance < 0.01 h", lambda r, q: None if report_distance(r, "mean") is None
+     else report_distance(r, "mean") < 0.01),
+    ("two-sided Hausdorff < 0.2 h", lambda r, q: None if report_distance(r, "max") is None
+     else report_distance(r, "max") < 0.2),
+)
+
+
+def print_criteria(rows):
+    """How many valid runs meet each criterion (of those where it applies)."""
+    valid = [r for r in rows if r["status"] == "ok" and r.get("valid") == "yes"]
+    rates = sorted(r["triangles_per_s"] for r in valid if r.get("triangles_per_s"))
+    print("runs: %d, valid: %d; median triangles/s %s" % (
+        len(rows), len(valid), "%.0f" % rates[len(rates) // 2] if rates else "-"))
+    print()
+    print("| criterion | runs meeting it | of |")
+    print("|---|---:|---:|")
+    for name, test in CRITERIA:
+        results = [test(r, r["report"]["quality"]) for r in valid]
+        applies = [x for x in results if x is not None]
+        print("| %s | %d | %d |" % (name, sum(1 for x in applies if x), len(applies)))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("sweep", help="the JSON file of bench/remesh_sweep.py --json")
     parser.add_argument("--timings", action="store_true", help="also print the stage timings")
+    parser.add_argument("--criteria", action="store_true",
+                        help="print only the count of runs that meet each of the issue's criteria")
     args = parser.parse_args(argv)
     with open(args.sweep) as stream:
         rows = json.load(stream)["rows"]
+    if args.criteria:
+        print_criteria(rows)
+        return 0
     columns = (  # header, row -> text
         ("tris", lambda r: fmt(r.get("triangles"), "%d")),
         ("mean q", lambda r: fmt(r.get("mean_quality"), "%.3f")),
