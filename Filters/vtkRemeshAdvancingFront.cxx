@@ -36,7 +36,11 @@
  * loops of up to 12 sides are closed by ear clipping in their own tangent
  * plane (best ear first), the triangles around the others are removed and the
  * front advances again, over a wider region each round (6 rounds); the last
- * round clips every loop.
+ * round clips every loop. A front gives up when it has made ten times the
+ * triangles its area asks for, or when its checks have looked at 200 front
+ * points and sides per triangle it may make (fewer than 7 on the hardest
+ * patches of the shared data; lines crowded far below the size, as at a
+ * parametric surface's pinched end, would take hours).
  */
 #include "vtkRemeshAdvancingFront.h"
 
@@ -176,6 +180,12 @@ public:
   void Dump(const std::string& path) const;
   std::size_t FirstTriangle; ///< where this patch's triangles start
   double ExpectedTriangles = 0.0; ///< from the patch's area, for Options.Progress
+  /// Front points and sides looked at by the candidate checks so far, and
+  /// how many the front may look at before it gives up (a patch whose lines
+  /// crowd together far below the size would take hours, not fail).
+  double Work = 0.0;
+  double WorkLimit = VTK_DOUBLE_MAX;
+  bool OutOfWork = false;
   bool Aborted = false;           ///< Options.Progress asked to stop
   /// Initial sides given up with a dangling line (global point ids).
   std::vector<std::array<vtkIdType, 2>> Dropped;
@@ -1185,6 +1195,7 @@ bool Front::Valid(int a,
         }
       });
   }
+  this->Work += static_cast<double>(this->ScratchPoints.size() + this->ScratchSides.size());
   const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
   auto visible = [&](int p)
   {
@@ -1594,6 +1605,11 @@ bool Front::Advance(vtkIdType maximumTriangles)
     if (this->Stats.Triangles > maximumTriangles)
     {
       return false; // the front escaped its patch or cycles: never run forever
+    }
+    if (this->Work > this->WorkLimit)
+    {
+      this->OutOfWork = true;
+      return false;
     }
     const Entry top = this->Heap.top();
     this->Heap.pop();
@@ -2175,6 +2191,10 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   const double smallest = std::max(size.MinimumSize, 0.5 * size.SmallestSize());
   const vtkIdType limit = counts.Triangles + 1000 + static_cast<vtkIdType>(front.size()) * 4 +
                           static_cast<vtkIdType>(10.0 * area / (0.433 * smallest * smallest));
+  // The candidate checks of an ordinary patch look at fewer than 7 front
+  // points and sides per triangle it may make (measured on the hardest
+  // patches of the shared data); 200 is the most before it gives up.
+  state.WorkLimit = 200.0 * static_cast<double>(limit - counts.Triangles);
   // Advance, close what is left by ear clipping; where the front is still
   // stuck, remove the triangles around it and advance again, over a wider
   // region each round.
@@ -2197,6 +2217,14 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
       if (state.Aborted)
       {
         return { false, "aborted" };
+      }
+      if (state.OutOfWork)
+      {
+        ++counts.OutOfWork;
+        return { false,
+          "the front did not converge (its checks went over " +
+            std::to_string(static_cast<long long>(state.WorkLimit)) +
+            " point and side tests: front points crowd together far closer than the size)" };
       }
       return { false,
         "the front did not converge (more than " + std::to_string(limit) + " triangles)" };

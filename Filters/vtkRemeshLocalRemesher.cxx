@@ -881,12 +881,35 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
       }
     }
   };
+  // The most triangles it may make: ten times what the patch's area asks
+  // for at the smallest size, and the boundary's fans. Splitting the long
+  // edges of host slivers far thinner than the size (the pinched end of a
+  // parametric surface) can multiply them without end, and every check of
+  // such a mesh costs the square of its crowding.
+  double area = 0.0;
+  for (vtkIdType i = 0; i < numberOfFaces; ++i)
+  {
+    area += host.FaceAreas[faces[i]];
+  }
+  const double smallest = std::max(size.MinimumSize, 0.5 * size.SmallestSize());
+  const double most = 1000.0 + 4.0 * static_cast<double>(front.size()) +
+    10.0 * area / (0.433 * smallest * smallest);
+  auto tooMany = [&]()
+  {
+    return static_cast<double>(std::count(mesh.Alive.begin(), mesh.Alive.end(), static_cast<char>(1))) > most;
+  };
   // Host slivers first swap into fatter triangles: a long edge across
   // slivers often has no acceptable split point on the host.
   swapRound(quality);
   for (int round = 0; round < this->Rounds; ++round)
   {
     splitLong();
+    if (tooMany())
+    {
+      return { false,
+        "its mesh from its host faces grew past " + std::to_string(static_cast<long long>(most)) +
+          " triangles (host slivers far thinner than the size)" };
+    }
     collapseShort();
     removeCaps();
     swapRound(quality);

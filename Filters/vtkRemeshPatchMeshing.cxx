@@ -334,6 +334,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // Whether the front refuses triangles of three line points turned from
   // the patch (vtkRemeshAdvancingFront::RejectTurnedLineTriangles).
   bool strictLines = true;
+  // A front that went over its work limit (its points crowd together far
+  // below the size): no other size, bound or set of lines is tried, the
+  // patch goes to its host faces at once.
+  vtkRemeshStatus crowded;
   auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts,
                    bool rejectTurned = true)
   {
@@ -341,6 +345,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
     vtkRemeshStatus result;
     stuck.clear();
+    if (crowded.Ok == false)
+    {
+      return crowded; // another try would run into the same work limit
+    }
     for (int attempt = 0; attempt < attempts; ++attempt)
     {
       if (attempt > 0)
@@ -369,7 +377,13 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
         };
       }
       const vtkIdType closings = frontCounts.EarClipped + frontCounts.Reopened;
+      const vtkIdType outOfWork = frontCounts.OutOfWork;
       result = advancing.Execute(locator, attemptSize, sides, points, triangles, frontCounts);
+      if (frontCounts.OutOfWork > outOfWork)
+      {
+        crowded = result;
+        break;
+      }
       if (frontCounts.EarClipped + frontCounts.Reopened > closings)
       {
         crosses(result);

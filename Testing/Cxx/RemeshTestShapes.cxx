@@ -11,6 +11,7 @@
 #include "vtkIntArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkParametricDini.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
 #include "vtkPlaneSource.h"
@@ -105,6 +106,17 @@ vtkSmartPointer<vtkPolyData> Torus()
   source->SetParametricFunction(torus);
   source->SetUResolution(48);
   source->SetVResolution(16);
+  source->GenerateTextureCoordinatesOff();
+  return Copy(source);
+}
+
+vtkSmartPointer<vtkPolyData> PinchedDini()
+{
+  vtkNew<vtkParametricDini> dini;
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(dini);
+  source->SetUResolution(96);
+  source->SetVResolution(48);
   source->GenerateTextureCoordinatesOff();
   return Copy(source);
 }

@@ -26,6 +26,10 @@ vtkSmartPointer<vtkPolyData> Sphere(int theta = 32, int phi = 16);
 vtkSmartPointer<vtkPolyData> Torus();
 /// Open unit square from vtkPlaneSource (quads), resolution x resolution.
 vtkSmartPointer<vtkPolyData> OpenSquare(int resolution = 4);
+/// VTK's Dini surface (96 x 48, open): at its pinched end (v = 0.001) the
+/// faces are slivers 3.8 long and 7e-4 wide round the axis, with ridges
+/// between them, so lines run closer together than a thousandth of the size.
+vtkSmartPointer<vtkPolyData> PinchedDini();
 /// Three triangles sharing one edge (a non-manifold "book" of three pages).
 vtkSmartPointer<vtkPolyData> ThreeFacesOnOneEdge();
 /// Two unit squares (two triangles each) folded along x = 0 by `angle` degrees

@@ -564,6 +564,26 @@ TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
   }
 }
 
+TEST(DiscreteSurfaceRemesher, LinesCrowdedFarBelowTheSizeGiveUpInsteadOfRunningForHours)
+{
+  // The Dini surface's pinched end: at d/100 the front of its big patch
+  // looked at every crowded point for each of thousands of sides (measured:
+  // no end after 120 s), and its mesh from the host faces split the slivers
+  // into 218 000 triangles whose intersection check alone took 79 s. The
+  // front now stops at its work limit and the mesh from the host faces at
+  // ten times the triangles the patch's area asks for, and the message says
+  // so (here an error: nothing else meshes that patch).
+  auto dini = RemeshTestShapes::PinchedDini();
+  const auto result = Remesh(dini, 0.01, 2);
+  const std::string all = result.Message + "\n" + result.Messages;
+  EXPECT_NE(all.find("crowd together"), std::string::npos) << all;
+  EXPECT_NE(all.find("grew past"), std::string::npos) << all;
+  if (result.Errors > 0)
+  {
+    EXPECT_EQ(result.Mesh->GetNumberOfCells(), 0); // no silently broken output
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, AMoebiusStripGivesAnErrorThatSaysWhy)
 {
   // No orientation of a Moebius strip makes every edge's two faces agree:
