@@ -882,7 +882,9 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
     }
   };
   // The most triangles it may make: ten times what the patch's area asks
-  // for at the smallest size, and the boundary's fans. Splitting the long
+  // for at the smallest size, twice its host faces (a fine scan starts with
+  // more than that, which the collapses then thin out), and the boundary's
+  // fans. Splitting the long
   // edges of host slivers far thinner than the size (the pinched end of a
   // parametric surface) can multiply them without end, and every check of
   // such a mesh costs the square of its crowding.
@@ -893,7 +895,7 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
   }
   const double smallest = std::max(size.MinimumSize, 0.5 * size.SmallestSize());
   const double most = 1000.0 + 4.0 * static_cast<double>(front.size()) +
-    10.0 * area / (0.433 * smallest * smallest);
+    std::max(10.0 * area / (0.433 * smallest * smallest), 2.0 * static_cast<double>(numberOfFaces));
   auto tooMany = [&]()
   {
     return static_cast<double>(std::count(mesh.Alive.begin(), mesh.Alive.end(), static_cast<char>(1))) > most;
