@@ -448,3 +448,24 @@ TEST(SharedData, ALineSlidePastAThinPartIsUndone)
   EXPECT_EQ(vtkRemeshSelfIntersection().Execute(points, triangles).Pairs, 0);
   EXPECT_GT(result.Count("ImprovementUndoneMoves"), 0.0);
 }
+
+TEST(SharedData, AFineScanIsNotCutOffByTheLocalRemeshersTriangleLimit)
+{
+  // igea at d/50 with small-patch area 0: its one patch goes to the local
+  // remesher, which starts from 268 558 host faces, more than ten times
+  // what the patch's area asks for at d/50 (223 797). The limit on the
+  // triangles it may make is at least twice the host faces, so the
+  // collapses thin the scan out instead of the patch failing (measured with
+  // the area alone: "grew past 223797 triangles", no output).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/igea.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetSmallPatchArea(0.0); });
+  EXPECT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Messages.find("grew past"), std::string::npos) << result.Messages;
+  EXPECT_GT(result.Mesh->GetNumberOfCells(), 0);
+}
