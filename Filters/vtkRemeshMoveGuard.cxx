@@ -88,6 +88,11 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
           cells[vtkRemeshSizeGrid::Key(i, j, k)].push_back(b);
   }
   const double slack = 1e-9 * widest;
+  Box all = boxes[0]; // round every moved triangle: most others are far from it
+  for (const Box& box : boxes)
+  {
+    Grow(all, box);
+  }
   auto meets = [slack](const Box& a, const Box& b)
   {
     for (int c = 0; c < 3; ++c)
@@ -110,8 +115,20 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
     const vtkIdType* ids = triangles.data() + 3 * t;
     Box box = BoxOf(points.X, ids);
     Grow(box, BoxOf(before.X, ids));
+    if (!meets(box, all))
+    {
+      continue;
+    }
     bool reached = false;
-    for (long i = cellOf(box[0], 0); i <= cellOf(box[1], 0) && !reached; ++i)
+    const long spans = (cellOf(box[1], 0) - cellOf(box[0], 0) + 1) *
+      (cellOf(box[3], 1) - cellOf(box[2], 1) + 1) * (cellOf(box[5], 2) - cellOf(box[4], 2) + 1);
+    if (spans > 64)
+    {
+      // A triangle much larger than the moved ones (a graded mesh): its box
+      // against theirs, rather than each of its many cells.
+      reached = std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) { return meets(box, b); });
+    }
+    for (long i = cellOf(box[0], 0); i <= cellOf(box[1], 0) && !reached && spans <= 64; ++i)
       for (long j = cellOf(box[2], 1); j <= cellOf(box[3], 1) && !reached; ++j)
         for (long k = cellOf(box[4], 2); k <= cellOf(box[5], 2) && !reached; ++k)
         {
