@@ -22,8 +22,8 @@
 #include "vtkRemeshLineDiscretization.h"
 #include "vtkRemeshLinePruning.h"
 #include "vtkRemeshLineSmoothing.h"
-#include "vtkRemeshMoveGuard.h"
 #include "vtkRemeshLocalRemesher.h"
+#include "vtkRemeshMoveGuard.h"
 #include "vtkRemeshPatchMeshing.h"
 #include "vtkRemeshSizeFromGeometry.h"
 #include "vtkRemeshSizingField.h"
@@ -344,10 +344,11 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     std::vector<char> moved(static_cast<std::size_t>(points.GetNumberOfPoints()), 0);
     for (vtkIdType p = 0; p < points.GetNumberOfPoints(); ++p)
     {
-      moved[p] = std::equal(points.X.begin() + 3 * p, points.X.begin() + 3 * p + 3,
-                   beforeLineMoves.X.begin() + 3 * p)
-        ? 0
-        : 1;
+      moved[p] =
+        std::equal(
+          points.X.begin() + 3 * p, points.X.begin() + 3 * p + 3, beforeLineMoves.X.begin() + 3 * p)
+          ? 0
+          : 1;
     }
     guarded = vtkRemeshMoveGuard().Execute(beforeLineMoves, triangles, moved, points);
   }

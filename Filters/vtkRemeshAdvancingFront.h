@@ -53,7 +53,7 @@ public:
     vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
     vtkIdType Intersecting = 0; ///< patch meshes refused because their triangles intersect
     vtkIdType TurnedLineTriangles = 0; ///< refused by RejectTurnedLineTriangles
-    vtkIdType OutOfWork = 0; ///< fronts given up at their work limit (points crowd far below the size)
+    vtkIdType OutOfWork = 0;           ///< fronts given up at their work limit
 
     Counts& operator+=(const Counts& other)
     {

@@ -882,23 +882,24 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
     }
   };
   // The most triangles it may make: ten times what the patch's area asks
-  // for at the smallest size, twice its host faces (a fine scan starts with
-  // more than that, which the collapses then thin out), and the boundary's
-  // fans. Splitting the long
-  // edges of host slivers far thinner than the size (the pinched end of a
-  // parametric surface) can multiply them without end, and every check of
-  // such a mesh costs the square of its crowding.
+  // for at the smallest size or twice its host faces (a fine scan starts
+  // with more, which the collapses then thin out), and the boundary's fans.
+  // Splitting the long edges of host slivers far thinner than the size (the
+  // pinched end of a parametric surface) can multiply them without end, and
+  // every check of such a mesh costs the square of its crowding.
   double area = 0.0;
   for (vtkIdType i = 0; i < numberOfFaces; ++i)
   {
     area += host.FaceAreas[faces[i]];
   }
   const double smallest = std::max(size.MinimumSize, 0.5 * size.SmallestSize());
-  const double most = 1000.0 + 4.0 * static_cast<double>(front.size()) +
+  const double most =
+    1000.0 + 4.0 * static_cast<double>(front.size()) +
     std::max(10.0 * area / (0.433 * smallest * smallest), 2.0 * static_cast<double>(numberOfFaces));
   auto tooMany = [&]()
   {
-    return static_cast<double>(std::count(mesh.Alive.begin(), mesh.Alive.end(), static_cast<char>(1))) > most;
+    return static_cast<double>(
+             std::count(mesh.Alive.begin(), mesh.Alive.end(), static_cast<char>(1))) > most;
   };
   // Host slivers first swap into fatter triangles: a long edge across
   // slivers often has no acceptable split point on the host.

@@ -19,7 +19,11 @@ using Box = std::array<double, 6>;
 
 Box BoxOf(const std::vector<double>& x, const vtkIdType* ids)
 {
-  Box box{ { x[3 * ids[0]], x[3 * ids[0]], x[3 * ids[0] + 1], x[3 * ids[0] + 1], x[3 * ids[0] + 2],
+  Box box{ { x[3 * ids[0]],
+    x[3 * ids[0]],
+    x[3 * ids[0] + 1],
+    x[3 * ids[0] + 1],
+    x[3 * ids[0] + 2],
     x[3 * ids[0] + 2] } };
   for (int k = 1; k < 3; ++k)
   {
@@ -77,7 +81,8 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
   // Their boxes in a hash grid of cells as wide as the widest; every other
   // triangle whose box (before or after) meets one of them joins the check.
   const double origin[3] = { boxes[0][0], boxes[0][2], boxes[0][4] };
-  auto cellOf = [&](double v, int c) { return static_cast<long>(std::floor((v - origin[c]) / widest)); };
+  auto cellOf = [&](double v, int c)
+  { return static_cast<long>(std::floor((v - origin[c]) / widest)); };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   for (std::size_t b = 0; b < boxes.size(); ++b)
   {
@@ -121,12 +126,14 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
     }
     bool reached = false;
     const long spans = (cellOf(box[1], 0) - cellOf(box[0], 0) + 1) *
-      (cellOf(box[3], 1) - cellOf(box[2], 1) + 1) * (cellOf(box[5], 2) - cellOf(box[4], 2) + 1);
+                       (cellOf(box[3], 1) - cellOf(box[2], 1) + 1) *
+                       (cellOf(box[5], 2) - cellOf(box[4], 2) + 1);
     if (spans > 64)
     {
       // A triangle much larger than the moved ones (a graded mesh): its box
       // against theirs, rather than each of its many cells.
-      reached = std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) { return meets(box, b); });
+      reached =
+        std::any_of(boxes.begin(), boxes.end(), [&](const Box& b) { return meets(box, b); });
     }
     for (long i = cellOf(box[0], 0); i <= cellOf(box[1], 0) && !reached && spans <= 64; ++i)
       for (long j = cellOf(box[2], 1); j <= cellOf(box[3], 1) && !reached; ++j)
@@ -165,7 +172,10 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
     changed = false;
     const auto pairs = intersection.Execute(points.X, corners).Examples;
     std::vector<std::pair<vtkIdType, vtkIdType>> added;
-    std::set_difference(pairs.begin(), pairs.end(), pairsBefore.begin(), pairsBefore.end(),
+    std::set_difference(pairs.begin(),
+      pairs.end(),
+      pairsBefore.begin(),
+      pairsBefore.end(),
       std::back_inserter(added));
     counts.Pairs += static_cast<vtkIdType>(added.size());
     for (const auto& pair : added)
@@ -179,8 +189,10 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
           {
             continue;
           }
-          std::copy(before.X.begin() + 3 * p, before.X.begin() + 3 * p + 3, points.X.begin() + 3 * p);
-          std::copy(before.Bary.begin() + 3 * p, before.Bary.begin() + 3 * p + 3,
+          std::copy(
+            before.X.begin() + 3 * p, before.X.begin() + 3 * p + 3, points.X.begin() + 3 * p);
+          std::copy(before.Bary.begin() + 3 * p,
+            before.Bary.begin() + 3 * p + 3,
             points.Bary.begin() + 3 * p);
           points.HostFace[p] = before.HostFace[p];
           moved[p] = 0;

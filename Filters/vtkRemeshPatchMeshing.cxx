@@ -345,7 +345,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
     vtkRemeshStatus result;
     stuck.clear();
-    if (crowded.Ok == false)
+    if (!crowded.Ok)
     {
       return crowded; // another try would run into the same work limit
     }

@@ -59,7 +59,8 @@ TEST(RemeshMoveGuard, PutsBackOnlyTheMovesThatMadeTrianglesIntersect)
   points.X[3 * slid] += 0.03;
   moved[through] = moved[slid] = 1;
 
-  const vtkRemeshMoveGuard::Counts counts = vtkRemeshMoveGuard().Execute(before, triangles, moved, points);
+  const vtkRemeshMoveGuard::Counts counts =
+    vtkRemeshMoveGuard().Execute(before, triangles, moved, points);
   EXPECT_GT(counts.Pairs, 0);
   EXPECT_EQ(counts.Restored, 1);
   EXPECT_EQ(moved[through], 0);
@@ -71,7 +72,8 @@ TEST(RemeshMoveGuard, PutsBackOnlyTheMovesThatMadeTrianglesIntersect)
 
   // Nothing moved: nothing to do, the standing triangle's crossings stay.
   std::vector<char> none(moved.size(), 0);
-  const vtkRemeshMoveGuard::Counts idle = vtkRemeshMoveGuard().Execute(before, triangles, none, points);
+  const vtkRemeshMoveGuard::Counts idle =
+    vtkRemeshMoveGuard().Execute(before, triangles, none, points);
   EXPECT_EQ(idle.Pairs, 0);
   EXPECT_EQ(idle.Restored, 0);
 }
