@@ -350,7 +350,17 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
           ? 0
           : 1;
     }
-    guarded = vtkRemeshMoveGuard().Execute(beforeLineMoves, triangles, moved, points);
+    guarded = vtkRemeshMoveGuard().Execute(beforeLineMoves.X,
+      triangles,
+      moved,
+      points.X,
+      [&](vtkIdType p)
+      {
+        points.HostFace[p] = beforeLineMoves.HostFace[p];
+        std::copy(beforeLineMoves.Bary.begin() + 3 * p,
+          beforeLineMoves.Bary.begin() + 3 * p + 3,
+          points.Bary.begin() + 3 * p);
+      });
   }
   // The host face under each triangle (for its cell data).
   for (std::size_t t = 0; t < triangles.size() / 3; ++t)

@@ -47,10 +47,11 @@ void Grow(Box& box, const Box& other)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints& before,
+vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const std::vector<double>& before,
   const std::vector<vtkIdType>& triangles,
   std::vector<char>& moved,
-  vtkRemeshMeshPoints& points) const
+  std::vector<double>& x,
+  const std::function<void(vtkIdType)>& restored) const
 {
   Counts counts;
   const std::size_t count = triangles.size() / 3;
@@ -66,8 +67,8 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
       continue;
     }
     near[t] = 1;
-    Box box = BoxOf(points.X, ids);
-    Grow(box, BoxOf(before.X, ids));
+    Box box = BoxOf(x, ids);
+    Grow(box, BoxOf(before, ids));
     for (int c = 0; c < 3; ++c)
     {
       widest = std::max(widest, box[2 * c + 1] - box[2 * c]);
@@ -118,8 +119,8 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
       continue;
     }
     const vtkIdType* ids = triangles.data() + 3 * t;
-    Box box = BoxOf(points.X, ids);
-    Grow(box, BoxOf(before.X, ids));
+    Box box = BoxOf(x, ids);
+    Grow(box, BoxOf(before, ids));
     if (!meets(box, all))
     {
       continue;
@@ -166,11 +167,12 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
   }
   vtkRemeshSelfIntersection intersection;
   intersection.KeepAllPairs = true;
-  const auto pairsBefore = intersection.Execute(before.X, corners).Examples;
+  const auto pairsBefore = intersection.Execute(before, corners).Examples;
   for (bool changed = true; changed;)
   {
     changed = false;
-    const auto pairs = intersection.Execute(points.X, corners).Examples;
+    ++counts.Rounds;
+    const auto pairs = intersection.Execute(x, corners).Examples;
     std::vector<std::pair<vtkIdType, vtkIdType>> added;
     std::set_difference(pairs.begin(),
       pairs.end(),
@@ -189,12 +191,11 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const vtkRemeshMeshPoints
           {
             continue;
           }
-          std::copy(
-            before.X.begin() + 3 * p, before.X.begin() + 3 * p + 3, points.X.begin() + 3 * p);
-          std::copy(before.Bary.begin() + 3 * p,
-            before.Bary.begin() + 3 * p + 3,
-            points.Bary.begin() + 3 * p);
-          points.HostFace[p] = before.HostFace[p];
+          std::copy(before.begin() + 3 * p, before.begin() + 3 * p + 3, x.begin() + 3 * p);
+          if (restored)
+          {
+            restored(p);
+          }
           moved[p] = 0;
           ++counts.Restored;
           changed = true;

@@ -11,9 +11,12 @@
  * finds the pairs of triangles that intersect after and not before
  * (vtkRemeshSelfIntersection), among the triangles of the moved points and
  * those whose boxes reach theirs, and restores the moved points of both
- * triangles of every such pair (position, host face and barycentric
- * coordinates), until no new pair is left. Each round restores at least one
- * point, so it ends; with every point restored the mesh is the one before.
+ * triangles of every such pair (their coordinates, and through a callback
+ * what the caller keeps with them: host face and barycentric coordinates),
+ * until no new pair is left. Each round restores at least one point, so it
+ * ends; with every point restored the mesh is the one before. Used after the
+ * line points' slides (vtkDiscreteSurfaceRemesher) and after the surface
+ * recovery's moves (vtkRemeshSurfaceRecovery).
  *
  * Cost: linear in the number of triangles (one pass that picks those near
  * the moved ones), plus the intersection tests of that neighbourhood.
@@ -22,9 +25,10 @@
 #define vtkRemeshMoveGuard_h
 
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
-#include "vtkRemeshTypes.h"                          // for vtkRemeshMeshPoints
+#include "vtkType.h"                                 // for vtkIdType
 
-#include <vector> // for std::vector
+#include <functional> // for std::function
+#include <vector>     // for std::vector
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshMoveGuard
 {
@@ -33,15 +37,18 @@ public:
   {
     vtkIdType Pairs = 0;    ///< new intersecting pairs found (over all rounds)
     vtkIdType Restored = 0; ///< moved points put back
+    int Rounds = 0;         ///< checks of the moved points' neighbourhood
   };
 
-  /// `before` holds the points before the moves (same count and order as
-  /// `points`); `moved` flags the moved points and is cleared for the ones
-  /// put back.
-  Counts Execute(const vtkRemeshMeshPoints& before,
+  /// `before` and `x` hold 3 coordinates per point, before and after the
+  /// moves; `moved` flags the moved points and is cleared for the ones put
+  /// back; `restored(p)` (may be empty) is called for each point put back,
+  /// after its coordinates.
+  Counts Execute(const std::vector<double>& before,
     const std::vector<vtkIdType>& triangles,
     std::vector<char>& moved,
-    vtkRemeshMeshPoints& points) const;
+    std::vector<double>& x,
+    const std::function<void(vtkIdType)>& restored = {}) const;
 };
 
 #endif

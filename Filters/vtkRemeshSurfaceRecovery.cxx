@@ -63,8 +63,8 @@
  *      (it ends: each pass undoes at least one point, and a triangle with no
  *      moved point is never bad);
  *   6. intersections: two triangles that intersect after the moves and did
- *      not before (vtkRemeshSelfIntersection) have the moves of their points
- *      undone, until no such pair is left.
+ *      not before have the moves of their points undone, until no such pair
+ *      is left (vtkRemeshMoveGuard, as after the remesher's line slides).
  *
  * ClosestPoint (paper 6b) replaces 1-4 by a move onto the closest host vertex
  * of the point's own kind, for an input much finer than the new mesh.
@@ -72,12 +72,11 @@
 #include "vtkRemeshSurfaceRecovery.h"
 
 #include "vtkRemeshHostSurface.h"
-#include "vtkRemeshSelfIntersection.h"
+#include "vtkRemeshMoveGuard.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <tuple>
 
@@ -935,43 +934,13 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
   }
   // 6. No new self-intersection: two triangles that intersect after the moves
   // but did not before have the moves of their points undone, until no such
-  // pair is left (each round undoes at least one move, so it ends).
+  // pair is left (vtkRemeshMoveGuard).
   if (std::find(moved.begin(), moved.end(), 1) != moved.end())
   {
-    vtkRemeshSelfIntersection intersection;
-    intersection.KeepAllPairs = true;
-    const auto pairsBefore = intersection.Execute(before, triangles).Examples;
-    for (bool changed = true; changed;)
-    {
-      changed = false;
-      const auto pairs = intersection.Execute(points.X, triangles).Examples;
-      std::vector<std::pair<vtkIdType, vtkIdType>> added;
-      std::set_difference(pairs.begin(),
-        pairs.end(),
-        pairsBefore.begin(),
-        pairsBefore.end(),
-        std::back_inserter(added));
-      counts.IntersectingPairs += static_cast<vtkIdType>(added.size());
-      for (const auto& pair : added)
-      {
-        for (const vtkIdType t : { pair.first, pair.second })
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            const vtkIdType p = triangles[3 * t + k];
-            if (moved[p])
-            {
-              std::copy(
-                before.begin() + 3 * p, before.begin() + 3 * p + 3, points.X.begin() + 3 * p);
-              moved[p] = 0;
-              undone[p] = 1;
-              changed = true;
-            }
-          }
-        }
-      }
-      ++counts.Passes;
-    }
+    const vtkRemeshMoveGuard::Counts guarded = vtkRemeshMoveGuard().Execute(
+      before, triangles, moved, points.X, [&](vtkIdType p) { undone[p] = 1; });
+    counts.IntersectingPairs += guarded.Pairs;
+    counts.Passes += guarded.Rounds;
   }
   for (vtkIdType p = 0; p < n; ++p)
   {

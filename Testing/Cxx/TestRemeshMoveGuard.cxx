@@ -1,8 +1,12 @@
 // SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRemeshMoveGuard.h"
+#include "vtkRemeshTypes.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace
 {
@@ -59,10 +63,20 @@ TEST(RemeshMoveGuard, PutsBackOnlyTheMovesThatMadeTrianglesIntersect)
   points.X[3 * slid] += 0.03;
   moved[through] = moved[slid] = 1;
 
+  // The caller puts back what it keeps with a point (as the remesher does).
+  std::vector<vtkIdType> putBack;
+  auto restore = [&](vtkIdType p)
+  {
+    putBack.push_back(p);
+    points.HostFace[p] = before.HostFace[p];
+    std::copy(
+      before.Bary.begin() + 3 * p, before.Bary.begin() + 3 * p + 3, points.Bary.begin() + 3 * p);
+  };
   const vtkRemeshMoveGuard::Counts counts =
-    vtkRemeshMoveGuard().Execute(before, triangles, moved, points);
+    vtkRemeshMoveGuard().Execute(before.X, triangles, moved, points.X, restore);
   EXPECT_GT(counts.Pairs, 0);
   EXPECT_EQ(counts.Restored, 1);
+  EXPECT_EQ(putBack, std::vector<vtkIdType>{ through });
   EXPECT_EQ(moved[through], 0);
   EXPECT_EQ(points.X[3 * through + 2], 0.0);
   EXPECT_EQ(points.HostFace[through], 0);
@@ -73,7 +87,8 @@ TEST(RemeshMoveGuard, PutsBackOnlyTheMovesThatMadeTrianglesIntersect)
   // Nothing moved: nothing to do, the standing triangle's crossings stay.
   std::vector<char> none(moved.size(), 0);
   const vtkRemeshMoveGuard::Counts idle =
-    vtkRemeshMoveGuard().Execute(before, triangles, none, points);
+    vtkRemeshMoveGuard().Execute(before.X, triangles, none, points.X, restore);
   EXPECT_EQ(idle.Pairs, 0);
   EXPECT_EQ(idle.Restored, 0);
+  EXPECT_EQ(putBack.size(), 1u);
 }
