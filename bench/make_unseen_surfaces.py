@@ -159,14 +159,17 @@ def append(*parts):
     return triangles(run(together))
 
 
-def transformed(data, scale, offset):
+def transformed(data, scales, offset=(0, 0, 0), double=False):
+    """`data` scaled per axis, then moved by `offset`; double precision
+    points when `double` (else as the input's)."""
     transform = ct.vtkTransform()
     transform.Translate(*offset)
-    transform.Scale(scale, scale, scale)
+    transform.Scale(*scales)
     apply = fg.vtkTransformPolyDataFilter()
     apply.SetInputData(data)
     apply.SetTransform(transform)
-    apply.SetOutputPointsPrecision(1)  # double
+    if double:
+        apply.SetOutputPointsPrecision(1)
     return run(apply)
 
 
@@ -216,16 +219,7 @@ def needle():
     sphere = fs.vtkSphereSource()
     sphere.SetThetaResolution(48)
     sphere.SetPhiResolution(96)
-    return transformed_axes(triangles(run(sphere)), (1.0, 1.0, 40.0))
-
-
-def transformed_axes(data, scales):
-    transform = ct.vtkTransform()
-    transform.Scale(*scales)
-    apply = fg.vtkTransformPolyDataFilter()
-    apply.SetInputData(data)
-    apply.SetTransform(transform)
-    return run(apply)
+    return transformed(triangles(run(sphere)), (1.0, 1.0, 40.0))
 
 
 def annulus():
@@ -277,7 +271,7 @@ def surfaces():
         ("needle_ellipsoid.vtp", needle),
         ("helix_tube.vtp", helix_tube),
         ("annulus.vtp", annulus),
-        ("cube_far_and_tiny.vtp", lambda: transformed(box(1, 1, 1), 1e-6, (1e6, 1e6, 1e6))),
+        ("cube_far_and_tiny.vtp", lambda: transformed(box(1, 1, 1), (1e-6,) * 3, (1e6,) * 3, double=True)),
     )
 
 
