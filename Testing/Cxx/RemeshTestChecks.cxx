@@ -191,4 +191,14 @@ vtkIdType CountNonManifoldEdges(vtkPolyData* surface)
   }
   return count;
 }
+
+std::vector<double> Coordinates(vtkPolyData* surface)
+{
+  std::vector<double> points(3 * static_cast<std::size_t>(surface->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    surface->GetPoint(p, points.data() + 3 * p);
+  }
+  return points;
+}
 }

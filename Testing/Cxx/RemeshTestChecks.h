@@ -13,6 +13,7 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 namespace RemeshTestChecks
 {
@@ -61,6 +62,10 @@ vtkIdType CountBoundaryEdges(vtkPolyData* surface);
 
 /// Number of edges of `surface` with more than two faces.
 vtkIdType CountNonManifoldEdges(vtkPolyData* surface);
+
+/// The points of `surface`, 3 coordinates each (as vtkRemeshSelfIntersection
+/// takes them).
+std::vector<double> Coordinates(vtkPolyData* surface);
 }
 
 #endif

@@ -531,11 +531,7 @@ TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
     EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0) << "gap " << gap;
     // Flat: no triangle turned over (all face +z or all -z) and no two
     // triangles overlap.
-    std::vector<double> points(3 * result.Mesh->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
-    {
-      result.Mesh->GetPoint(p, points.data() + 3 * p);
-    }
+    const std::vector<double> points = RemeshTestChecks::Coordinates(result.Mesh);
     std::vector<vtkIdType> triangles;
     int up = 0, down = 0;
     for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)

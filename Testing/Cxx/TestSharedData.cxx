@@ -351,11 +351,7 @@ TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
     auto& list = patchTriangles[static_cast<vtkIdType>(patchIds->GetTuple1(cell))];
     list.insert(list.end(), { ids->GetId(0), ids->GetId(1), ids->GetId(2) });
   }
-  std::vector<double> points(3 * static_cast<std::size_t>(mesh->GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    mesh->GetPoint(p, points.data() + 3 * p);
-  }
+  const std::vector<double> points = RemeshTestChecks::Coordinates(mesh);
   for (const auto& patch : patchTriangles)
   {
     if (!named.count(patch.first))
@@ -432,11 +428,7 @@ TEST(SharedData, ALineSlidePastAThinPartIsUndone)
     RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetChordError(0.2); });
   ASSERT_EQ(result.Errors, 0) << result.Message;
   vtkPolyData* mesh = result.Mesh;
-  std::vector<double> points(3 * static_cast<std::size_t>(mesh->GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    mesh->GetPoint(p, points.data() + 3 * p);
-  }
+  const std::vector<double> points = RemeshTestChecks::Coordinates(mesh);
   std::vector<vtkIdType> triangles;
   vtkNew<vtkIdList> ids;
   for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
