@@ -44,43 +44,19 @@ void Grow(Box& box, const Box& other)
     box[2 * c + 1] = std::max(box[2 * c + 1], other[2 * c + 1]);
   }
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const std::vector<double>& before,
+/// The triangles of the check: the `near` ones (of a moved point, whose
+/// `boxes` are given, at most `widest` along an axis) and every other one
+/// whose box, before or after the moves, meets one of theirs.
+std::vector<vtkIdType> Neighbourhood(const std::vector<double>& before,
+  const std::vector<double>& x,
   const std::vector<vtkIdType>& triangles,
-  std::vector<char>& moved,
-  std::vector<double>& x,
-  const std::function<void(vtkIdType)>& restored) const
+  const std::vector<char>& near,
+  const std::vector<Box>& boxes,
+  double widest)
 {
-  Counts counts;
   const std::size_t count = triangles.size() / 3;
-  // The triangles of the moved points, with their boxes before and after.
-  std::vector<char> near(count, 0);
-  std::vector<Box> boxes;
-  double widest = 0.0;
-  for (std::size_t t = 0; t < count; ++t)
-  {
-    const vtkIdType* ids = triangles.data() + 3 * t;
-    if (!moved[ids[0]] && !moved[ids[1]] && !moved[ids[2]])
-    {
-      continue;
-    }
-    near[t] = 1;
-    Box box = BoxOf(x, ids);
-    Grow(box, BoxOf(before, ids));
-    for (int c = 0; c < 3; ++c)
-    {
-      widest = std::max(widest, box[2 * c + 1] - box[2 * c]);
-    }
-    boxes.push_back(box);
-  }
-  if (boxes.empty() || !(widest > 0.0))
-  {
-    return counts;
-  }
-  // Their boxes in a hash grid of cells as wide as the widest; every other
-  // triangle whose box (before or after) meets one of them joins the check.
+  // The moved triangles' boxes in a hash grid of cells as wide as the widest.
   const double origin[3] = { boxes[0][0], boxes[0][2], boxes[0][4] };
   auto cellOf = [&](double v, int c)
   { return static_cast<long>(std::floor((v - origin[c]) / widest)); };
@@ -159,11 +135,56 @@ vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const std::vector<double>
       subset.push_back(static_cast<vtkIdType>(t));
     }
   }
-  std::vector<vtkIdType> corners;
-  corners.reserve(3 * subset.size());
-  for (vtkIdType t : subset)
+  return subset;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshMoveGuard::Counts vtkRemeshMoveGuard::Execute(const std::vector<double>& before,
+  const std::vector<vtkIdType>& triangles,
+  std::vector<char>& moved,
+  std::vector<double>& x,
+  const std::function<void(vtkIdType)>& restored) const
+{
+  Counts counts;
+  const std::size_t count = triangles.size() / 3;
+  // The triangles of the moved points, with their boxes before and after.
+  std::vector<char> near(count, 0);
+  std::vector<Box> boxes;
+  double widest = 0.0;
+  for (std::size_t t = 0; t < count; ++t)
   {
-    corners.insert(corners.end(), triangles.begin() + 3 * t, triangles.begin() + 3 * t + 3);
+    const vtkIdType* ids = triangles.data() + 3 * t;
+    if (!moved[ids[0]] && !moved[ids[1]] && !moved[ids[2]])
+    {
+      continue;
+    }
+    near[t] = 1;
+    Box box = BoxOf(x, ids);
+    Grow(box, BoxOf(before, ids));
+    for (int c = 0; c < 3; ++c)
+    {
+      widest = std::max(widest, box[2 * c + 1] - box[2 * c]);
+    }
+    boxes.push_back(box);
+  }
+  if (boxes.empty() || !(widest > 0.0))
+  {
+    return counts;
+  }
+  // The whole mesh when every triangle has a moved point (the surface
+  // recovery), else the moved triangles' neighbourhood.
+  std::vector<vtkIdType> corners;
+  if (boxes.size() == count)
+  {
+    corners = triangles;
+  }
+  else
+  {
+    for (vtkIdType t : Neighbourhood(before, x, triangles, near, boxes, widest))
+    {
+      corners.insert(corners.end(), triangles.begin() + 3 * t, triangles.begin() + 3 * t + 3);
+    }
   }
   vtkRemeshSelfIntersection intersection;
   intersection.KeepAllPairs = true;
