@@ -18,6 +18,7 @@ set(private_classes
   vtkRemeshLineSmoothing
   vtkRemeshLocalRemesher
   vtkRemeshMoveGuard
+  vtkRemeshNarrowStrips
   vtkRemeshPatchMeshing
   vtkRemeshPatchRecovery
   vtkRemeshSelfIntersection

@@ -227,8 +227,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
 
-  // Features smaller than the mesh can show: islands of a patch smaller than
+  // Features smaller than the mesh can show: a ridge beside another line
+  // closer than the mesh can separate them, islands of a patch smaller than
   // a few triangles of the new mesh, and short dangling ridges.
+  const vtkIdType narrowStripRidges = stages.SuppressNarrowStrips(this->NarrowStripWidth * h);
   const vtkIdType suppressedRidges =
     this->SmallPatchArea > 0.0 ? stages.SuppressSmallPatches(this->SmallPatchArea * h * h) : 0;
   // Dangling ridges shorter than the mesh can show are not features here.
@@ -498,6 +500,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "DroppedInnerLines", static_cast<double>(frontCounts.DroppedInnerLines) },
     { "IntersectingPatchMeshes", static_cast<double>(frontCounts.Intersecting) },
     { "SuppressedRidgeEdges", static_cast<double>(suppressedRidges) },
+    { "NarrowStripRidgeEdges", static_cast<double>(narrowStripRidges) },
     { "ImprovementSwaps", static_cast<double>(improved.Swaps) },
     { "ImprovementMoves", static_cast<double>(improved.Moves) },
     { "ImprovementCollapses", static_cast<double>(improved.Collapses) },
@@ -565,6 +568,7 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "DanglingLineLength: " << this->DanglingLineLength << "\n";
   os << indent << "SmallPatchArea: " << this->SmallPatchArea << "\n";
+  os << indent << "NarrowStripWidth: " << this->NarrowStripWidth << "\n";
   os << indent << "AdaptiveSize: " << (this->AdaptiveSize ? "On" : "Off") << "\n";
   os << indent << "ChordError: " << this->ChordError << "\n";
   os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";

@@ -179,6 +179,24 @@ public:
 
   ///@{
   /**
+   * Strips narrower than the mesh can show: a ridge line that runs within
+   * this fraction of the target edge length of another line along its whole
+   * length (a chamfer or a rounded rim far narrower than a triangle, a thin
+   * plate's edge) is not kept, so the strip becomes one sharp edge of the
+   * new mesh instead of a row of slivers; every point of the dropped ridge
+   * stays within this distance of the line that is kept. Of the two
+   * ridges, the less sharp goes; boundary, non-manifold, region and user
+   * lines always stay. 0 keeps every line. Range [0, 0.5]. Default 0 (off:
+   * measured on the shared data at 0.1, it helps thin rims of scans but
+   * costs feature precision where the strip stays a crease inside the
+   * merged patch, and the owl scan's front then fails to close).
+   */
+  vtkSetClampMacro(NarrowStripWidth, double, 0.0, 0.5);
+  vtkGetMacro(NarrowStripWidth, double);
+  ///@}
+
+  ///@{
+  /**
    * Adaptive size: where the input's own geometry needs it, the size drops
    * below the target (never below a tenth of it, nor below
    * MinimumEdgeLength) and grows back by at most SizeGradation per unit
@@ -322,6 +340,7 @@ private:
   int SmoothingIterations = 2;
   double DanglingLineLength = 2.0;
   double SmallPatchArea = 0.25;
+  double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;
   double ChordError = 0.0;
   double CurvatureAngle = 20.0;

@@ -15,6 +15,7 @@
 #include "vtkPolyData.h"
 #include "vtkRemeshFeatureDetection.h"
 #include "vtkRemeshHostPreparation.h"
+#include "vtkRemeshNarrowStrips.h"
 #include "vtkRemeshPatchRecovery.h"
 #include "vtkSetGet.h"
 #include "vtkTimerLog.h"
@@ -108,6 +109,7 @@ vtkRemeshStatus vtkRemeshFeatureStages::Execute(vtkPolyData* input,
     this->UserEdges =
       vtkRemeshSurfaceOutput::MatchUserEdges(userLines, this->Host, this->Prepared.MergeTolerance);
   }
+  this->Suppressed.clear();
   this->Features = this->DetectFeatures({});
   if (this->Features.UnmatchedUserSegments > 0)
   {
@@ -175,7 +177,6 @@ vtkIdType vtkRemeshFeatureStages::SuppressSmallPatches(double area)
   {
     return 0;
   }
-  std::vector<char> suppressed(this->Host.GetNumberOfEdges(), 0);
   vtkIdType dropped = 0;
   for (int round = 0; round < 3; ++round)
   {
@@ -214,7 +215,7 @@ vtkIdType vtkRemeshFeatureStages::SuppressSmallPatches(double area)
                   (b[5] - b[4]) * (b[5] - b[4]));
       small[patch] = patchArea[patch] < area && diagonal < across;
     }
-    vtkIdType more = 0;
+    std::vector<char> edges(this->Host.GetNumberOfEdges(), 0);
     for (vtkIdType e = 0; e < this->Host.GetNumberOfEdges(); ++e)
     {
       if (this->Features.EdgeKinds[e] != vtkRemeshEdgeKind::Ridge)
@@ -224,21 +225,59 @@ vtkIdType vtkRemeshFeatureStages::SuppressSmallPatches(double area)
       const vtkIdType* faces = this->Host.EdgeFaces.GetRow(e);
       const vtkIdType a = this->Patches.FacePatch[faces[0]];
       const vtkIdType b = this->Patches.FacePatch[faces[1]];
-      if (a != b && (small[a] || small[b]))
-      {
-        suppressed[e] = 1;
-        ++more;
-      }
+      edges[e] = a != b && (small[a] || small[b]);
     }
+    const vtkIdType more = this->Suppress(edges);
     if (more == 0)
     {
       break;
     }
     dropped += more;
-    this->Features = this->DetectFeatures(suppressed);
-    this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
   }
   return dropped;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshFeatureStages::SuppressNarrowStrips(double width)
+{
+  if (!(width > 0.0) || !this->DetectRidges)
+  {
+    return 0;
+  }
+  vtkRemeshNarrowStrips strips;
+  strips.Width = width;
+  const std::vector<char> redundant = strips.Execute(this->Host, this->Features);
+  std::vector<char> edges(this->Host.GetNumberOfEdges(), 0);
+  for (std::size_t l = 0; l < redundant.size(); ++l)
+  {
+    for (const vtkIdType e :
+      redundant[l] ? this->Features.Lines[l].Edges : std::vector<vtkIdType>())
+    {
+      edges[e] = this->Features.EdgeKinds[e] == vtkRemeshEdgeKind::Ridge;
+    }
+  }
+  return this->Suppress(edges);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshFeatureStages::Suppress(const std::vector<char>& edges)
+{
+  this->Suppressed.resize(this->Host.GetNumberOfEdges(), 0);
+  vtkIdType more = 0;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    if (edges[e] && !this->Suppressed[e])
+    {
+      this->Suppressed[e] = 1;
+      ++more;
+    }
+  }
+  if (more > 0)
+  {
+    this->Features = this->DetectFeatures(this->Suppressed);
+    this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
+  }
+  return more;
 }
 
 //------------------------------------------------------------------------------

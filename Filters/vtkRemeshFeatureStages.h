@@ -81,6 +81,12 @@ public:
   /// dropped.
   vtkIdType SuppressSmallPatches(double area);
 
+  /// Features narrower than the mesh: the ridge lines that run beside other
+  /// lines closer than `width` along their whole length
+  /// (vtkRemeshNarrowStrips) are no longer ridges, and lines and patches are
+  /// found again. Returns the ridge edges dropped.
+  vtkIdType SuppressNarrowStrips(double width);
+
   /// Reports `fraction` as the progress of `filter`; true if it is to abort
   /// (CheckAbort from VTK 9.3 on, AbortExecute before). Both public filters
   /// report their progress through this.
@@ -99,9 +105,15 @@ private:
   /// regions and user edges, and the ridge edges `suppressed` (may be empty).
   vtkRemeshFeatures DetectFeatures(const std::vector<char>& suppressed) const;
 
+  /// `Suppressed` gets the ridge edges flagged in `edges`, and features and
+  /// patches are found again; returns the edges newly suppressed.
+  vtkIdType Suppress(const std::vector<char>& edges);
+
   // Kept from Execute for SuppressSmallPatches.
   std::vector<int> FaceRegions;
   std::vector<std::array<vtkIdType, 2>> UserEdges;
+  // Ridge edges that are no longer features (per host edge; empty: none).
+  std::vector<char> Suppressed;
 };
 
 #endif

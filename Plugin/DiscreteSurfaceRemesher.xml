@@ -281,6 +281,21 @@
         user lines are always kept. 0 keeps every patch. Range [0, 100];
         default 0.25.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetNarrowStripWidth"
+                            name="NarrowStripWidth"
+                            label="Narrow Strip Width"
+                            number_of_elements="1"
+                            default_values="0.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="0.5" />
+        <Documentation>A ridge that runs within this fraction of the target
+        edge length of another line along its whole length (a chamfer or a
+        rounded rim far narrower than a triangle) is not kept: the strip
+        becomes one sharp edge instead of a row of slivers. The less sharp
+        ridge goes; boundary, non-manifold, region and user lines always
+        stay. 0 keeps every line (the default); 0.1 is a good value for CAD
+        parts with edge breaks. Range [0, 0.5].</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty command="SetDanglingLineLength"
                             name="DanglingLineLength"
                             label="Dangling Line Length"

@@ -27,6 +27,7 @@ set(test_sources
   Cxx/TestRemeshLineSmoothing.cxx
   Cxx/TestRemeshLocalRemesher.cxx
   Cxx/TestRemeshMoveGuard.cxx
+  Cxx/TestRemeshNarrowStrips.cxx
   Cxx/TestRemeshPatchRecovery.cxx
   Cxx/TestRemeshSelfIntersection.cxx
   Cxx/TestRemeshSizeFromGeometry.cxx

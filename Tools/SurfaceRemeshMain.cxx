@@ -56,6 +56,8 @@ Remeshing (without --features-only):
   --relative-edge-length R   target edge length as a fraction of the diagonal
   --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 2)
   --small-patch-area A       merge ridge-bounded patches smaller than A h^2 (default 0.25; 0: keep)
+  --narrow-strip-width W     one sharp edge where two lines run closer than W h along
+                             a whole line, e.g. 0.1 (default 0: keep both)
   --chord-error E            smaller edges where triangles or chords of size h would
                              leave the curved input by more than E h (down to h/10,
                              graded; default 0: uniform h everywhere)
@@ -97,6 +99,7 @@ struct Options
   int SmoothingIterations = 2;
   bool MeasureFidelity = true;
   double SmallPatchArea = 0.25;
+  double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;
   double ChordError = 0.0;
   double CurvatureAngle = 20.0;
@@ -248,6 +251,10 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--small-patch-area")
     {
       options.SmallPatchArea = ParseNumber(arg, value(), 0.0, 100.0);
+    }
+    else if (arg == "--narrow-strip-width")
+    {
+      options.NarrowStripWidth = ParseNumber(arg, value(), 0.0, 0.5);
     }
     else if (arg == "--dangling-line-length")
     {
@@ -479,6 +486,7 @@ int main(int argc, char* argv[])
     remesher->SetSmoothingIterations(options.SmoothingIterations);
     remesher->SetMeasureFidelity(options.MeasureFidelity);
     remesher->SetSmallPatchArea(options.SmallPatchArea);
+    remesher->SetNarrowStripWidth(options.NarrowStripWidth);
     remesher->SetAdaptiveSize(options.AdaptiveSize);
     remesher->SetChordError(options.ChordError);
     remesher->SetCurvatureAngle(options.CurvatureAngle);
@@ -638,6 +646,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "patch_retries", count("FrontPatchRetries"));
       report.Set("mesh", "local_remeshed_patches", count("LocalRemeshedPatches"));
       report.Set("features", "suppressed_ridge_edges", count("SuppressedRidgeEdges"));
+      report.Set("features", "narrow_strip_ridge_edges", count("NarrowStripRidgeEdges"));
       report.Set("features", "pruned_dangling_lines", count("PrunedDanglingLines"));
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "split_line_chords", count("LineSplitChords"));

@@ -369,6 +369,41 @@ vtkSmartPointer<vtkPolyData> GableWithShortTop(double top)
     { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 3, 4 }, { 0, 4, 5 } });
 }
 
+vtkSmartPointer<vtkPolyData> ChamferedBlock(double chamfer)
+{
+  const double c = chamfer;
+  std::vector<double> coordinates;
+  for (double x : { 0.0, 4.0 })
+  {
+    coordinates.insert(coordinates.end(), { x, 0, 0, x, 2, 0, x, 2, 1 - c, x, 2 - c, 1, x, 0, 1 });
+  }
+  std::vector<std::vector<vtkIdType>> faces{ { 4, 3, 2, 1, 0 }, { 5, 6, 7, 8, 9 } };
+  for (vtkIdType k = 0; k < 5; ++k)
+  {
+    faces.push_back({ k, (k + 1) % 5, (k + 1) % 5 + 5, k + 5 });
+  }
+  return Make(coordinates, faces);
+}
+
+vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double, 2>>& profile)
+{
+  std::vector<double> coordinates;
+  for (double x : { 0.0, 4.0 })
+  {
+    for (const auto& yz : profile)
+    {
+      coordinates.insert(coordinates.end(), { x, yz[0], yz[1] });
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(profile.size());
+  std::vector<std::vector<vtkIdType>> faces;
+  for (vtkIdType k = 0; k + 1 < n; ++k)
+  {
+    faces.push_back({ k, k + n, k + n + 1, k + 1 });
+  }
+  return Make(coordinates, faces);
+}
+
 vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap)
 {
   std::vector<double> radii;

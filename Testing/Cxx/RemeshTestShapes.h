@@ -10,7 +10,9 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <array> // for std::array
 #include <string>
+#include <vector> // for std::vector
 
 namespace RemeshTestShapes
 {
@@ -86,6 +88,15 @@ vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap);
 /// (the boundary turns 63 degrees at each end of it: two corners joined
 /// by one short line).
 vtkSmartPointer<vtkPolyData> GableWithShortTop(double top);
+/// Closed block [0, 4] x [0, 2] x [0, 1] whose top edge along x at y = 2
+/// is cut by a 45 degree chamfer of `chamfer` on each side (a strip
+/// chamfer sqrt 2 wide between two 45 degree ridges); large faces, the two
+/// pentagon ends as given (the preparation splits them).
+vtkSmartPointer<vtkPolyData> ChamferedBlock(double chamfer);
+/// Open sheet x in [0, 4] swept along x from a profile of (y, z) points
+/// (one quad per profile segment): where the profile turns by more than
+/// the feature angle, a ridge runs along x.
+vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double, 2>>& profile);
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

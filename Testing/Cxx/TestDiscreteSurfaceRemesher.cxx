@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -505,6 +506,63 @@ TEST(DiscreteSurfaceRemesher, AShortLineBetweenTwoCornersGetsItsOwnTriangle)
     EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
     EXPECT_EQ(result.Count("SmallAngleTrianglesForced"), 0.0) << "h = " << h;
     EXPECT_GT(result.Count("MinimumAngleUnforced"), 25.0) << "h = " << h;
+  }
+}
+
+TEST(DiscreteSurfaceRemesher, AChamferFarNarrowerThanTheMeshBecomesOneSharpEdge)
+{
+  // The chamfer's two 45 degree ridges run 0.028 apart, a seventeenth of
+  // h = 0.5: the strip between them took a row of slivers along it
+  // (measured without: smallest angle 3.2 degrees, 30.3 with). With a narrow-strip
+  // width of 0.1 h one ridge goes, the other is one sharp edge of 90
+  // degrees, and both ridges of the input stay within 0.1 h of it.
+  auto block = RemeshTestShapes::ChamferedBlock(0.02);
+  const double h = 0.5;
+  for (double width : { 0.0, 0.1 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(block);
+    remesher->SetTargetEdgeLength(h);
+    remesher->SetNarrowStripWidth(width);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    if (width == 0.0)
+    {
+      EXPECT_LT(result.Count("MinimumAngleUnforced"), 15.0);
+      EXPECT_EQ(result.Count("NarrowStripRidgeEdges"), 0.0);
+      continue;
+    }
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    EXPECT_EQ(RemeshTestChecks::CountBoundaryEdges(result.Mesh), 0);
+    EXPECT_EQ(EulerCharacteristic(result.Mesh), 2);
+    EXPECT_EQ(result.Count("NarrowStripRidgeEdges"), 1.0);
+    EXPECT_GT(result.Count("MinimumAngleUnforced"), 25.0);
+    EXPECT_LT(result.Count("MaximumAngle"), 130.0);
+    // Recall: points along both input ridges near a sharp output edge.
+    vtkNew<vtkFeatureEdges> sharp;
+    sharp->SetInputData(result.Mesh);
+    sharp->SetFeatureAngle(30.0);
+    sharp->BoundaryEdgesOff();
+    sharp->NonManifoldEdgesOff();
+    sharp->ManifoldEdgesOff();
+    sharp->Update();
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(sharp->GetOutput());
+    locator->BuildLocator();
+    double farthest = 0.0;
+    for (const auto& ridge : { std::array<double, 2>{ 2.0, 0.98 }, { 1.98, 1.0 } })
+    {
+      for (int i = 0; i <= 40; ++i)
+      {
+        const double x[3] = { 0.1 * i, ridge[0], ridge[1] };
+        double closest[3], d2;
+        vtkIdType cell;
+        int sub;
+        locator->FindClosestPoint(x, closest, cell, sub, d2);
+        farthest = std::max(farthest, std::sqrt(d2));
+      }
+    }
+    EXPECT_LT(farthest, 0.1 * h);
   }
 }
 

@@ -461,3 +461,24 @@ TEST(SharedData, AFineScanIsNotCutOffByTheLocalRemeshersTriangleLimit)
   EXPECT_EQ(result.Messages.find("grew past"), std::string::npos) << result.Messages;
   EXPECT_GT(result.Mesh->GetNumberOfCells(), 0);
 }
+
+TEST(SharedData, ANarrowStripIsNotDroppedWhereALineWouldBeLeftInsideOnePatch)
+{
+  // The CAD fixture at d/100 with a narrow-strip width of 0.1 h: ridges of
+  // strips whose two patches share another line as well would join the
+  // patches and leave that line inside one; the front could not close round
+  // three such inner lines, gave them up and bridged the hole with a fan of
+  // triangles 7 h long (measured without the check: output 2.49 h from the
+  // input, and the warning "could not close round 3 inner line(s)").
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("cad/fixture_vtk.stl", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.01, [](vtkDiscreteSurfaceRemesher* r) { r->SetNarrowStripWidth(0.1); });
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Messages.find("could not close round"), std::string::npos) << result.Messages;
+  EXPECT_LT(result.Count("DistanceMaxOutToInRelative"), 0.5);
+}
