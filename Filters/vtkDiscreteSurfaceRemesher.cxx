@@ -32,6 +32,7 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -90,6 +91,43 @@ vtkIdType CrowdedEdges(const std::vector<vtkIdType>& triangles)
     i = j;
   }
   return crowded;
+}
+
+// Each line's points in the assembled mesh (`newIds` from
+// DropUnusedPoints), or none for a pruned line and for one with a segment
+// that is not an edge of `triangles` (an inner line the front gave up).
+std::vector<std::vector<vtkIdType>> MeshLinePoints(const vtkRemeshLinePoints& linePoints,
+  const std::vector<char>& pruned,
+  const std::vector<vtkIdType>& newIds,
+  const std::vector<vtkIdType>& triangles)
+{
+  const std::vector<std::array<vtkIdType, 2>> edges = vtkRemeshAssembly::Edges(triangles);
+  std::vector<std::vector<vtkIdType>> result(linePoints.Points.size());
+  for (std::size_t l = 0; l < linePoints.Points.size(); ++l)
+  {
+    if (l < pruned.size() && pruned[l])
+    {
+      continue;
+    }
+    std::vector<vtkIdType>& ids = result[l];
+    for (const vtkIdType p : linePoints.Points[l])
+    {
+      ids.push_back(p >= 0 && static_cast<std::size_t>(p) < newIds.size() ? newIds[p] : -1);
+    }
+    bool onMesh = ids.size() >= 2;
+    for (std::size_t i = 0; onMesh && i + 1 < ids.size(); ++i)
+    {
+      const std::array<vtkIdType, 2> edge{ { std::min(ids[i], ids[i + 1]),
+        std::max(ids[i], ids[i + 1]) } };
+      onMesh =
+        ids[i] >= 0 && ids[i + 1] >= 0 && std::binary_search(edges.begin(), edges.end(), edge);
+    }
+    if (!onMesh)
+    {
+      ids.clear();
+    }
+  }
+  return result;
 }
 
 // The fraction of triangle sides within [h/sqrt 2, h sqrt 2] of the size
@@ -152,6 +190,7 @@ void AddRecoveryValues(vtkFieldData* fieldData,
 vtkDiscreteSurfaceRemesher::vtkDiscreteSurfaceRemesher()
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
 }
 
 //------------------------------------------------------------------------------
@@ -422,7 +461,8 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // between two of its lines), while the line points still have their ids.
   const std::vector<char> forced =
     vtkRemeshAssembly::InNarrowCornerSector(points, triangles, linePoints, 25.0);
-  vtkRemeshAssembly::DropUnusedPoints(points, triangles);
+  std::vector<vtkIdType> newIds;
+  vtkRemeshAssembly::DropUnusedPoints(points, triangles, &newIds);
   // Every patch kept its own topology; the whole can still differ where
   // patches touch at a point only (a pinch, a non-manifold vertex on no line).
   const long hostEuler = EulerCharacteristic(host.Triangles);
@@ -460,6 +500,13 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   assembly.Execute(
     input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost, output);
   const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h, &forced);
+  // The lines of the new mesh (output 1): each kept line whose every
+  // segment is an edge of the mesh (not a dangling ridge given up before
+  // the front, nor an inner line the front gave up).
+  const vtkIdType meshLines = vtkRemeshSurfaceOutput::WriteMeshLines(stages.Features,
+    MeshLinePoints(linePoints, prunedLines, newIds, triangles),
+    output->GetPoints(),
+    vtkPolyData::GetData(outputVector, 1));
   const double localBand = EdgesInLocalBand(points, triangles, size);
   timer->StopTimer();
 
@@ -468,6 +515,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshSurfaceOutput::WriteTimes(stages.Times, fieldData);
   const std::pair<const char*, double> values[] = {
     { "TargetEdgeLength", h },
+    { "NumberOfMeshLines", static_cast<double>(meshLines) },
     { "MeanQuality", quality.MeanQuality },
     { "MinimumQuality", quality.MinimumQuality },
     { "LowQualityFraction", quality.LowQualityFraction },

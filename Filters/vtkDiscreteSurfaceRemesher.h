@@ -33,6 +33,16 @@
  * data. Field data carries the counts and the quality of the result
  * (`MeanQuality`, `MinimumAngle`, `MaximumAngle`, `LowQualityFraction`, ...).
  *
+ * Output port 1 holds the feature lines of the new mesh: one polyline per
+ * kept line, through the points of output 0 (its segments are edges of the
+ * new mesh), with cell arrays `LineId`, `LineKind`, `Closed`, `Internal`,
+ * `PatchA` and `PatchB` as vtkSurfaceFeatureRecovery's lines (the patches
+ * are those of `PatchId`). Lines given up as smaller than the mesh can show
+ * are not in it. These are the features the mesh keeps by construction,
+ * also where the new triangles beside a ridge meet at less than the
+ * feature angle (a ridge of a little more than the feature angle between
+ * curved faces).
+ *
  * @warning A patch that the front cannot close is an error naming the patch,
  * and the output is left empty. Cost grows with the number of new triangles;
  * the host locator walks from face to face and falls back to an octree.

@@ -125,7 +125,8 @@ void vtkRemeshAssembly::Execute(vtkPolyData* input,
 
 //------------------------------------------------------------------------------
 vtkIdType vtkRemeshAssembly::DropUnusedPoints(vtkRemeshMeshPoints& points,
-  std::vector<vtkIdType>& triangles)
+  std::vector<vtkIdType>& triangles,
+  std::vector<vtkIdType>* newIds)
 {
   const vtkIdType n = points.GetNumberOfPoints();
   std::vector<vtkIdType> newId(n, -1);
@@ -151,6 +152,10 @@ vtkIdType vtkRemeshAssembly::DropUnusedPoints(vtkRemeshMeshPoints& points,
   }
   const vtkIdType removed = n - kept.GetNumberOfPoints();
   points = std::move(kept);
+  if (newIds)
+  {
+    *newIds = std::move(newId);
+  }
   return removed;
 }
 

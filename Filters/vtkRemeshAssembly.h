@@ -69,8 +69,11 @@ public:
     vtkPolyData* output) const;
 
   /// Removes the points no triangle uses (left by a front that was reopened)
-  /// and renumbers the triangles; returns how many were removed.
-  static vtkIdType DropUnusedPoints(vtkRemeshMeshPoints& points, std::vector<vtkIdType>& triangles);
+  /// and renumbers the triangles; returns how many were removed. With
+  /// `newIds`, also each old point's new id (-1 if removed).
+  static vtkIdType DropUnusedPoints(vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    std::vector<vtkIdType>* newIds = nullptr);
 
   /// The edges of a triangulation (3 point ids per triangle), each once as
   /// (smaller, larger) point id, ordered by smaller then larger id. Linear

@@ -219,8 +219,26 @@ void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshFeatures& features,
   vtkPoints* points,
   vtkPolyData* output)
 {
+  std::vector<std::vector<vtkIdType>> vertices;
+  for (const vtkRemeshLine& line : features.Lines)
+  {
+    vertices.push_back(line.Vertices);
+  }
+  WriteMeshLines(features, vertices, points, output);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshSurfaceOutput::WriteMeshLines(const vtkRemeshFeatures& features,
+  const std::vector<std::vector<vtkIdType>>& linePoints,
+  vtkPoints* points,
+  vtkPolyData* output)
+{
   output->SetPoints(points);
-  const vtkIdType numberOfLines = static_cast<vtkIdType>(features.Lines.size());
+  vtkIdType numberOfLines = 0;
+  for (const auto& ids : linePoints)
+  {
+    numberOfLines += ids.size() >= 2 ? 1 : 0;
+  }
   vtkNew<vtkCellArray> cells;
   auto lineIds = MakeIntArray("LineId", numberOfLines);
   auto kinds = MakeIntArray("LineKind", numberOfLines);
@@ -228,16 +246,23 @@ void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshFeatures& features,
   auto internal = MakeIntArray("Internal", numberOfLines);
   auto patchA = MakeIntArray("PatchA", numberOfLines);
   auto patchB = MakeIntArray("PatchB", numberOfLines);
-  for (vtkIdType l = 0; l < numberOfLines; ++l)
+  vtkIdType cell = 0;
+  for (std::size_t l = 0; l < linePoints.size() && l < features.Lines.size(); ++l)
   {
+    const auto& ids = linePoints[l];
+    if (ids.size() < 2)
+    {
+      continue;
+    }
     const vtkRemeshLine& line = features.Lines[l];
-    cells->InsertNextCell(static_cast<vtkIdType>(line.Vertices.size()), line.Vertices.data());
-    lineIds->SetValue(l, static_cast<int>(l));
-    kinds->SetValue(l, static_cast<int>(line.Kind));
-    closed->SetValue(l, line.Closed ? 1 : 0);
-    internal->SetValue(l, line.Internal ? 1 : 0);
-    patchA->SetValue(l, line.Patches.empty() ? -1 : static_cast<int>(line.Patches[0]));
-    patchB->SetValue(l, line.Patches.size() < 2 ? -1 : static_cast<int>(line.Patches[1]));
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    lineIds->SetValue(cell, static_cast<int>(l));
+    kinds->SetValue(cell, static_cast<int>(line.Kind));
+    closed->SetValue(cell, line.Closed ? 1 : 0);
+    internal->SetValue(cell, line.Internal ? 1 : 0);
+    patchA->SetValue(cell, line.Patches.empty() ? -1 : static_cast<int>(line.Patches[0]));
+    patchB->SetValue(cell, line.Patches.size() < 2 ? -1 : static_cast<int>(line.Patches[1]));
+    ++cell;
   }
   output->SetLines(cells);
   for (vtkIntArray* array :
@@ -254,6 +279,7 @@ void vtkRemeshSurfaceOutput::WriteLines(const vtkRemeshFeatures& features,
     names->InsertNextValue(vtkRemeshEdgeKindName(static_cast<vtkRemeshEdgeKind>(kind)));
   }
   output->GetFieldData()->AddArray(names);
+  return numberOfLines;
 }
 
 //------------------------------------------------------------------------------

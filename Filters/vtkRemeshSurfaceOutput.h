@@ -68,6 +68,15 @@ public:
   /// PatchB, on `points` (those of the surface written by WriteSurface).
   static void WriteLines(const vtkRemeshFeatures& features, vtkPoints* points, vtkPolyData* output);
 
+  /// The lines of a new mesh as polylines through its points, with the same
+  /// arrays as WriteLines: `linePoints[l]` are line l's point ids in
+  /// `points` (empty: the line is not written, as a line given up). Returns
+  /// the lines written.
+  static vtkIdType WriteMeshLines(const vtkRemeshFeatures& features,
+    const std::vector<std::vector<vtkIdType>>& linePoints,
+    vtkPoints* points,
+    vtkPolyData* output);
+
   /// One single-value array per count (NumberOfPatches, NumberOfCorners, ...).
   static void WriteCounts(const vtkRemeshPreparedSurface& prepared,
     const vtkRemeshHostSurface& host,

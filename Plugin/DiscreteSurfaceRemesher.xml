@@ -393,6 +393,8 @@
         <Property name="GenerateHostFaceIds" />
         <Property name="OutputPointsPrecision" />
       </PropertyGroup>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Lines" index="1" />
       <Hints>
         <ShowInMenu category="Remeshing" />
       </Hints>

@@ -49,7 +49,8 @@ Feature recovery:
   --no-merge                 keep the input's points as they are
   --no-orientation-repair    keep face orientation as read
   --features-only            write the prepared surface with its PatchId array
-  --lines FILE               write the recovered lines (.vtp or .vtk)
+  --lines FILE               write the recovered lines (.vtp or .vtk); when remeshing,
+                             the lines of the new mesh (polylines on its points)
 
 Remeshing (without --features-only):
   --edge-length H            target edge length (absolute, > 0)
@@ -456,7 +457,7 @@ int main(int argc, char* argv[])
     PrintWarnings(options);
   }
   vtkSmartPointer<vtkPolyData> surface = recovery->GetOutput(0);
-  vtkPolyData* lines = recovery->GetOutput(1);
+  vtkSmartPointer<vtkPolyData> lines = recovery->GetOutput(1);
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
   if (!options.FeaturesOnly)
   {
@@ -513,6 +514,7 @@ int main(int argc, char* argv[])
     remesher->Update();
     PrintWarnings(options);
     surface = remesher->GetOutput();
+    lines = remesher->GetOutput(1);
   }
   timer->StopTimer();
   const double filterSeconds = timer->GetElapsedTime();
@@ -528,8 +530,7 @@ int main(int argc, char* argv[])
   {
     Fail(error);
   }
-  if (!options.Lines.empty() && options.FeaturesOnly &&
-      !surface_remesh::WriteSurface(options.Lines, lines, error))
+  if (!options.Lines.empty() && !surface_remesh::WriteSurface(options.Lines, lines, error))
   {
     Fail(error);
   }
@@ -587,6 +588,7 @@ int main(int argc, char* argv[])
       options.FeaturesOnly ? "prepared surface (features only)" : "advancing-front mesh");
     if (!options.FeaturesOnly)
     {
+      report.Set("output", "lines", count("NumberOfMeshLines"));
       report.Set("quality", "target_edge_length", count("TargetEdgeLength"));
       report.Set("quality", "mean_quality", count("MeanQuality"));
       report.Set("quality", "minimum_quality", count("MinimumQuality"));

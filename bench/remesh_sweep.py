@@ -81,6 +81,12 @@ recall      fraction of points sampled every 0.05 h along the input's sharp
             output (found the same way); "-" when the input has none.
 prec        the reverse: output sharp-edge samples within 0.1 h of an input
             sharp edge.
+rec lines   the recall against the lines the remesher kept (its second
+            output, surface-remesh --lines) instead of the output's sharp
+            edges: an input ridge kept as a line counts even where the new
+            triangles beside it meet at less than 30 degrees (a ridge of a
+            little more than 30 between curved faces); dangling ridges given
+            up as shorter than the mesh can show do not.
 rec+s, prec+s  the same within 0.1 h plus the sagitta l t / 8 of the input's
             sharp edge (l its length, t the angle by which the input's
             sharp-edge polyline turns at its ends): the input's polygon
@@ -538,6 +544,22 @@ def fidelity(surface, ref, h):
     return result
 
 
+def recall_on_lines(path, ref, h):
+    """The recall of the input's sharp edges against the lines that the
+    remesher kept (its second output, `--lines`) instead of the output's own
+    sharp edges; None when the input has no sharp edge."""
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    lines = reader.GetOutput()
+    samples = sample_edges(sharp_edges(ref.surface), 0.05 * h)
+    if not len(samples):
+        return None
+    if lines.GetNumberOfCells() == 0:
+        return 0.0
+    return float((distances_to(locator_of(lines), samples) <= 0.1 * h).mean())
+
+
 def count_intersections(checker, path, timeout, env, threads):
     """(pairs, checker's JSON, problem text) from dsr-check-intersections."""
     command = [checker, path, "--json"] + (["--threads", str(threads)] if threads else [])
@@ -768,6 +790,7 @@ COLUMNS = [  # header, width, row -> text
     ("recall", 6, lambda r: fmt(r.get("feature_recall"), "%.3f")),
     ("prec", 6, lambda r: fmt(r.get("feature_precision"), "%.3f")),
     ("rec+s", 6, lambda r: fmt(r.get("feature_recall_chord"), "%.3f")),
+    ("recL", 6, lambda r: fmt(r.get("feature_recall_lines"), "%.3f")),
     ("prec+s", 6, lambda r: fmt(r.get("feature_precision_chord"), "%.3f")),
     ("x", 6, lambda r: fmt(r.get("intersecting_pairs"), "%d")),
     ("x_in", 6, lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
@@ -828,10 +851,11 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     """Run one remesh and measure it; return the row dict."""
     stem = os.path.join(args.out_dir, "%s__r%g%s" % (stem_of(relative), relative_length,
                                                      "" if mode == "none" else "__" + mode))
-    output, report_path = stem + ".vtp", stem + ".json"
-    remove_stale(output, report_path)
+    output, report_path, lines_path = stem + ".vtp", stem + ".json", stem + ".lines.vtp"
+    remove_stale(output, report_path, lines_path)
     command = [args.run_tool, os.path.join(args.data, relative), output, "--relative-edge-length",
-               "%g" % relative_length, "--quiet", "--report", report_path] + args.tool_extra + args.tool_option
+               "%g" % relative_length, "--quiet", "--report", report_path,
+               "--lines", lines_path] + args.tool_extra + args.tool_option
     if mode != "none":
         command += ["--recovery", mode]
     status, message, wall, peak = run_tool(command, args.timeout, args.env)
@@ -857,8 +881,8 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
         # file): the fastest meshing stages count, the machine's noise less.
         spent = [sum(timings.get(key, 0.0) for key in SPEED_TIMINGS)]
         scratch = stem + ".repeat"
-        again = [scratch + ".vtp" if c == output else scratch + ".json" if c == report_path else c
-                 for c in command] + ["--no-fidelity"]
+        again = [scratch + ".vtp" if c == output else scratch + ".json" if c == report_path else
+                 scratch + ".lines.vtp" if c == lines_path else c for c in command] + ["--no-fidelity"]
         for _ in range(args.repeat - 1):
             if run_tool(again, args.timeout, args.env)[0] != "ok":
                 break
@@ -870,7 +894,7 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
             spent.append(sum(faster.get(key, 0.0) for key in SPEED_TIMINGS))
             if spent[-1] < min(spent[:-1]):
                 timings.update({key: faster[key] for key in SPEED_TIMINGS if key in faster})
-        remove_stale(scratch + ".vtp", scratch + ".json")
+        remove_stale(scratch + ".vtp", scratch + ".json", scratch + ".lines.vtp")
         row["meshing_runs_s"] = spent
     for key in ("mean_quality", "minimum_angle", "maximum_angle", "low_quality_fraction", "edges_in_band",
                 "edges_in_local_band",
@@ -891,6 +915,11 @@ def remesh(args, relative, relative_length, ref, ref_problem, mode="none", basel
     except Exception as error:  # a reader failing is an invalid output too
         checked = {"valid": "unreadable", "error": str(error), "checks": {}}
     row.update(checked)
+    if FIDELITY and ref is not None and h and os.path.exists(lines_path):
+        try:
+            row["feature_recall_lines"] = recall_on_lines(lines_path, ref, h)
+        except Exception as error:  # reported, not judged
+            row["lines_problem"] = str(error)
     topo = checked.get("topology", {})
     row["boundary_out"] = topo.get("boundary_edges")
     row["euler_out"] = topo.get("euler")

@@ -12,7 +12,10 @@ two-sided distance over h (vertex-sampled by the sweep: d out/h, d mean/h,
 d in/h; and the report's, sampled over both surfaces' areas: the larger of
 its two means, and of its two maxima), feature recall and precision, intersecting pairs
 of the output and of the prepared input, patches meshed from their host faces
-by the local remesher, output triangles per second) and the result. With ``--timings``, a second
+by the local remesher, output triangles per second) and the result; the
+recall is also given against the lines the remesher kept (its second output),
+which counts a ridge kept as a line where the new triangles beside it meet at
+less than the feature angle (not the issue's measure). With ``--timings``, a second
 table gives the stage timings of every successful run (seconds, one thread
 when the sweep ran with ``--threads 1``). A measurement, not a test: exit 0.
 """
@@ -50,6 +53,8 @@ CRITERIA = (
     ("recall and precision", lambda r, q: None if r.get("feature_recall") is None or
      r.get("feature_precision") is None
      else r["feature_recall"] >= 0.995 and r["feature_precision"] >= 0.98),
+    ("recall against the kept lines >= 0.995 (not the issue's)", lambda r, q: None
+     if r.get("feature_recall_lines") is None else r["feature_recall_lines"] >= 0.995),
     ("two-sided mean distance < 0.01 h", lambda r, q: None if report_distance(r, "mean") is None
      else report_distance(r, "mean") < 0.01),
     ("two-sided Hausdorff < 0.2 h", lambda r, q: None if report_distance(r, "max") is None
@@ -101,6 +106,7 @@ def main(argv=None):
         ("Hausdorff/h", lambda r: fmt(report_distance(r, "max"), "%.3f")),
         ("recall", lambda r: fmt(r.get("feature_recall"), "%.3f")),
         ("precision", lambda r: fmt(r.get("feature_precision"), "%.3f")),
+        ("recall on lines", lambda r: fmt(r.get("feature_recall_lines"), "%.3f")),
         ("x", lambda r: fmt(r.get("intersecting_pairs"), "%d")),
         ("x in", lambda r: fmt(r.get("intersecting_pairs_in"), "%d")),
         ("folds", lambda r: fmt(r.get("folds"), "%d")),

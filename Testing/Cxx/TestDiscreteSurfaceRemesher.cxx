@@ -15,7 +15,9 @@
 #include "vtkExecutive.h"
 #include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -130,6 +132,73 @@ TEST(DiscreteSurfaceRemesher, CubeGivesAClosedOrientedMeshOfGoodShape)
     patches.insert(static_cast<int>(patch->GetTuple1(c)));
   }
   EXPECT_EQ(patches.size(), 6u);
+}
+
+TEST(DiscreteSurfaceRemesher, TheSecondOutputHoldsTheLinesOfTheNewMesh)
+{
+  // The cube's 12 edges as polylines on the new mesh's points: every
+  // segment an edge between two patches of the mesh, ends at the 8
+  // corners, and every sharp edge of the mesh on one of them.
+  auto cube = RemeshTestShapes::Cube();
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(cube);
+  remesher->SetTargetEdgeLength(0.08);
+  remesher->Update();
+  vtkPolyData* mesh = remesher->GetOutput(0);
+  vtkPolyData* lines = remesher->GetOutput(1);
+  ASSERT_EQ(lines->GetNumberOfLines(), 12);
+  EXPECT_EQ(lines->GetPoints(), mesh->GetPoints());
+  EXPECT_EQ(RemeshTestChecks::Count(mesh, "NumberOfMeshLines"), 12.0);
+  std::map<std::pair<vtkIdType, vtkIdType>, std::set<int>> edgePatches;
+  vtkDataArray* patch = mesh->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patch, nullptr);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 3);
+      edgePatches[{ std::min(a, b), std::max(a, b) }].insert(static_cast<int>(patch->GetTuple1(c)));
+    }
+  }
+  std::set<std::pair<vtkIdType, vtkIdType>> lineEdges;
+  std::set<vtkIdType> ends;
+  double length = 0.0;
+  vtkDataArray* patchA = lines->GetCellData()->GetArray("PatchA");
+  vtkDataArray* patchB = lines->GetCellData()->GetArray("PatchB");
+  ASSERT_NE(patchA, nullptr);
+  ASSERT_NE(patchB, nullptr);
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    lines->GetCellPoints(c, ids);
+    ASSERT_GE(ids->GetNumberOfIds(), 2);
+    ends.insert(ids->GetId(0));
+    ends.insert(ids->GetId(ids->GetNumberOfIds() - 1));
+    const std::set<int> sides{ static_cast<int>(patchA->GetTuple1(c)),
+      static_cast<int>(patchB->GetTuple1(c)) };
+    for (vtkIdType i = 0; i + 1 < ids->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType a = ids->GetId(i), b = ids->GetId(i + 1);
+      const auto edge = edgePatches.find({ std::min(a, b), std::max(a, b) });
+      ASSERT_NE(edge, edgePatches.end()) << "line " << c << " segment " << i << " is no edge";
+      EXPECT_EQ(edge->second, sides);
+      lineEdges.insert(edge->first);
+      double x[3], y[3];
+      mesh->GetPoint(a, x);
+      mesh->GetPoint(b, y);
+      length += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    }
+  }
+  EXPECT_EQ(ends.size(), 8u);
+  EXPECT_NEAR(length, 12.0, 1e-9);
+  for (const auto& edge : edgePatches)
+  {
+    if (edge.second.size() == 2)
+    {
+      EXPECT_EQ(lineEdges.count(edge.first), 1u);
+    }
+  }
 }
 
 TEST(DiscreteSurfaceRemesher, ThePreparationSettingsAndUserLinesReachTheFeatures)

@@ -73,6 +73,10 @@ def main(plugin, bracket):
     bracket_mesh = remesher_type(Input=reader, FeatureAngle=30.0)
     bracket_mesh.UpdatePipeline()
     mesh = servermanager.Fetch(bracket_mesh)
+    mesh_lines = servermanager.Fetch(bracket_mesh, idx=1)
+    check(mesh_lines.GetNumberOfLines() == mesh.GetFieldData().GetArray("NumberOfMeshLines").GetValue(0) > 0
+          and mesh_lines.GetNumberOfPoints() == mesh.GetNumberOfPoints(),
+          "bracket remeshed: %d lines on the mesh's points" % mesh_lines.GetNumberOfLines())
     h = mesh.GetFieldData().GetArray("TargetEdgeLength").GetValue(0)
     diagonal = (60.0 ** 2 + 40.0 ** 2 + 50.0 ** 2) ** 0.5
     check(abs(h - 0.02 * diagonal) < 1e-3, "bracket remeshed: edge length %g = 0.02 x diagonal" % h)

@@ -59,6 +59,8 @@ def main():
             edges[(a, b)] = edges.get((a, b), 0) + 1
     closed = all(edges.get((b, a), 0) == 1 and n == 1 for (a, b), n in edges.items())
     check(closed, "sphere remeshed: closed and consistently oriented")
+    check(remesher.GetNumberOfOutputPorts() == 2 and remesher.GetOutput(1).GetNumberOfLines() == 0,
+          "sphere remeshed: a lines output, with no line")
 
     # The recovery modes are wrapped as constants; cubic moves the points.
     remesher.SetRecoveryModeToCubic()
