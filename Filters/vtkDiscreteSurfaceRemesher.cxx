@@ -161,6 +161,7 @@ void AddRecoveryValues(vtkFieldData* fieldData,
   AddValue(fieldData, "RecoveryBadTriangles", static_cast<double>(counts.BadTriangles));
   AddValue(
     fieldData, "RecoveryIntersectingPairs", static_cast<double>(counts.IntersectingPairs));
+  AddValue(fieldData, "RecoveryFlattenedRidges", static_cast<double>(counts.FlattenedRidges));
   AddValue(fieldData, "TimeRecovery", recoverySeconds);
   if (!distances)
   {
@@ -438,6 +439,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StartTimer();
   vtkRemeshSurfaceRecovery recovery;
   recovery.RecoveryMode = static_cast<vtkRemeshSurfaceRecovery::Mode>(this->RecoveryMode);
+  recovery.FeatureAngle = this->FeatureAngle;
   const vtkRemeshSurfaceRecovery::Counts recoveryCounts =
     recovery.Execute(host, stages.Features, patches, triangles, points);
   timer->StopTimer();

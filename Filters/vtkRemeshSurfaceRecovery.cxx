@@ -71,12 +71,15 @@
  */
 #include "vtkRemeshSurfaceRecovery.h"
 
+#include "vtkMath.h"
+#include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshMoveGuard.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <tuple>
 
@@ -889,10 +892,89 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       normalBefore.data() + 3 * t);
   }
   std::vector<char> bad(numberOfTriangles, 0);
+  // Edges between two line points whose triangles meet at more than
+  // FeatureAngle before the moves (the new mesh's ridges), each with its
+  // two triangles: they must still meet at more after.
+  struct Ridge
+  {
+    std::size_t T[2];
+  };
+  std::vector<Ridge> ridges;
+  const double ridgeCosine = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
+  if (this->FeatureAngle > 0.0)
+  {
+    std::vector<std::pair<std::uint64_t, std::size_t>> halfEdges;
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      const vtkIdType* ids = triangles.data() + 3 * t;
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = ids[k], c = ids[(k + 1) % 3];
+        if (points.Kind[a] != vtkRemeshPointKind::Interior &&
+            points.Kind[c] != vtkRemeshPointKind::Interior)
+        {
+          halfEdges.emplace_back(vtkRemeshEdgeSet::UndirectedKey(a, c), t);
+        }
+      }
+    }
+    std::sort(halfEdges.begin(), halfEdges.end());
+    for (std::size_t i = 0; i + 1 < halfEdges.size(); ++i)
+    {
+      if (halfEdges[i].first != halfEdges[i + 1].first ||
+          (i + 2 < halfEdges.size() && halfEdges[i + 2].first == halfEdges[i].first) ||
+          (i > 0 && halfEdges[i - 1].first == halfEdges[i].first))
+      {
+        continue; // a boundary or an edge of three or more triangles
+      }
+      const std::size_t t0 = halfEdges[i].second, t1 = halfEdges[i + 1].second;
+      const double* n0 = normalBefore.data() + 3 * t0;
+      const double* n1 = normalBefore.data() + 3 * t1;
+      const double length = std::sqrt(Dot(n0, n0) * Dot(n1, n1));
+      if (length > 0.0 && Dot(n0, n1) < ridgeCosine * length)
+      {
+        ridges.push_back({ { t0, t1 } });
+      }
+    }
+  }
   for (bool changed = true; changed;)
   {
     changed = false;
     ++counts.Passes;
+    // A ridge that the moves flattened to the feature angle or less gets
+    // the moves of its two triangles' points undone.
+    for (const Ridge& ridge : ridges)
+    {
+      const vtkIdType* a = triangles.data() + 3 * ridge.T[0];
+      const vtkIdType* c = triangles.data() + 3 * ridge.T[1];
+      if (!moved[a[0]] && !moved[a[1]] && !moved[a[2]] && !moved[c[0]] && !moved[c[1]] &&
+          !moved[c[2]])
+      {
+        continue;
+      }
+      double n0[3], n1[3];
+      Shape(points.GetPoint(a[0]), points.GetPoint(a[1]), points.GetPoint(a[2]), n0);
+      Shape(points.GetPoint(c[0]), points.GetPoint(c[1]), points.GetPoint(c[2]), n1);
+      const double length = std::sqrt(Dot(n0, n0) * Dot(n1, n1));
+      if (!(length > 0.0) || Dot(n0, n1) < ridgeCosine * length)
+      {
+        continue; // still sharp (a degenerate one is the checks' below)
+      }
+      ++counts.FlattenedRidges;
+      for (const vtkIdType* ids : { a, c })
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType p = ids[k];
+          if (moved[p])
+          {
+            std::copy(before.begin() + 3 * p, before.begin() + 3 * p + 3, points.X.begin() + 3 * p);
+            moved[p] = 0;
+            undone[p] = 1;
+            changed = true;
+          }
+        }
+      }
+    }
     for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {
       const vtkIdType* ids = triangles.data() + 3 * t;

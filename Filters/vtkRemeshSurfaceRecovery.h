@@ -39,7 +39,9 @@
  * normal turned against its normal before the move or against the host face
  * normal of one of its interior points (a flip), or whose quality fell below
  * QualityDropLimit times its quality before (degenerate), gets the moves of
- * its points undone; this repeats until no triangle is bad.
+ * its points undone, and so do the two triangles of a ridge on a line (an
+ * edge between line points sharper than FeatureAngle before) that the moves
+ * flattened to FeatureAngle or less; this repeats until no triangle is bad.
  *
  * Cost: linear in the number of host faces and new points (plus a few passes
  * over the new triangles for the checks).
@@ -73,6 +75,7 @@ public:
     vtkIdType Undone = 0;            ///< points whose move was undone by the triangle checks
     vtkIdType BadTriangles = 0;      ///< triangles found flipped or degenerate (before undoing)
     vtkIdType IntersectingPairs = 0; ///< new intersecting pairs found (before undoing)
+    vtkIdType FlattenedRidges = 0;   ///< line edges found flattened (before undoing)
     int Passes = 0;                  ///< check-and-undo passes
   };
 
@@ -83,6 +86,12 @@ public:
   /// A triangle whose quality (4 sqrt(3) A / sum l^2) drops below this times
   /// its quality before the move counts as degenerate. Range [0, 1). Default 0.1.
   double QualityDropLimit = 0.1;
+  /// An edge between two line points whose triangles meet at more than this
+  /// (degrees) before the moves, a ridge of the new mesh, must meet at more
+  /// after: where it does not, the moves of its triangles' points are
+  /// undone (a ridge of a little more than this between curved faces would
+  /// round off). 0: no such check. Default 30, the remesher's FeatureAngle.
+  double FeatureAngle = 30.0;
   /// Quadratic / Cubic: scale each edge tangent to the length that makes the
   /// edge's Hermite curve a circular arc (on: circles and spheres to O(h^6)
   /// along edges); off: the plain projection of the edge (length c cos a).

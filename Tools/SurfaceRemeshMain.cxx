@@ -620,6 +620,7 @@ int main(int argc, char* argv[])
       report.Set("recovery", "undone_points", count("RecoveryUndonePoints"));
       report.Set("recovery", "bad_triangles", count("RecoveryBadTriangles"));
       report.Set("recovery", "intersecting_pairs", count("RecoveryIntersectingPairs"));
+      report.Set("recovery", "flattened_ridges", count("RecoveryFlattenedRidges"));
       // Distances new mesh <-> input, absolute and divided by h.
       const std::pair<const char*, const char*> distances[] = { { "max_out_to_in", "MaxOutToIn" },
         { "mean_out_to_in", "MeanOutToIn" },

@@ -635,6 +635,72 @@ TEST(DiscreteSurfaceRemesher, AChamferFarNarrowerThanTheMeshBecomesOneSharpEdge)
   }
 }
 
+TEST(DiscreteSurfaceRemesher, RecoveryKeepsARidgeOfLittleMoreThanTheFeatureAngleSharp)
+{
+  // Two coarse arcs (4 facets 0.5 long, turning down by 30 degrees in all)
+  // meet at a ridge that turns by 31 degrees. Remeshed at h = 0.2, the new
+  // triangles beside the ridge lie on its facets and meet at 31 degrees; the
+  // recovered surface bends them down towards the arcs, and the cubic
+  // recovery flattened every one of its 20 ridge edges to 30 degrees or
+  // less (measured without the check; 9 of 20 at 33 degrees with arcs of 60).
+  // Moves that flatten a ridge on a line are undone.
+  std::vector<std::array<double, 2>> profile;
+  for (int side : { -1, 1 })
+  {
+    std::vector<std::array<double, 2>> arc;
+    double y = 0.0, z = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double slope = vtkMath::RadiansFromDegrees(15.5 + 30.0 * k / 4.0);
+      y += 0.5 * std::cos(slope);
+      z -= 0.5 * std::sin(slope);
+      arc.push_back({ { side * y, z } });
+    }
+    if (side < 0)
+    {
+      profile.insert(profile.end(), arc.rbegin(), arc.rend());
+      profile.push_back({ { 0.0, 0.0 } });
+    }
+    else
+    {
+      profile.insert(profile.end(), arc.begin(), arc.end());
+    }
+  }
+  auto roof = RemeshTestShapes::ExtrudedProfile(profile);
+  auto sharpEdges = [](vtkPolyData* mesh)
+  {
+    vtkNew<vtkFeatureEdges> sharp;
+    sharp->SetInputData(mesh);
+    sharp->SetFeatureAngle(30.0);
+    sharp->BoundaryEdgesOff();
+    sharp->NonManifoldEdgesOff();
+    sharp->ManifoldEdgesOff();
+    sharp->Update();
+    return sharp->GetOutput()->GetNumberOfCells();
+  };
+  vtkIdType withoutRecovery = 0;
+  for (int mode : { vtkDiscreteSurfaceRemesher::RECOVERY_NONE,
+         vtkDiscreteSurfaceRemesher::RECOVERY_QUADRATIC,
+         vtkDiscreteSurfaceRemesher::RECOVERY_CUBIC })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(roof);
+    remesher->SetTargetEdgeLength(0.2);
+    remesher->SetRecoveryMode(mode);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    const vtkIdType sharp = sharpEdges(result.Mesh);
+    if (mode == vtkDiscreteSurfaceRemesher::RECOVERY_NONE)
+    {
+      withoutRecovery = sharp;
+      EXPECT_EQ(sharp, 20);
+      continue;
+    }
+    EXPECT_EQ(sharp, withoutRecovery) << "mode " << mode;
+    EXPECT_GT(result.Count("RecoveryMovedPoints"), 0.0) << "mode " << mode;
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
 {
   // The arc of the disc runs 0.02 (or 0.1) outside the circle; at h = 0.5
