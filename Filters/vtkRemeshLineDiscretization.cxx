@@ -10,6 +10,10 @@
  *      (else the longest), so that the loop encloses area: a fin triangle
  *      on a non-manifold edge has two lines between the same two corners,
  *      and splitting the straight one would give a front of zero area;
+ *      a loop of three segments whose triangle has an angle above 130
+ *      degrees (a sliver face between lines) splits the line of one
+ *      segment opposite that corner at the foot of the altitude (two right
+ *      angles instead of one cap);
  *      and of lines of one segment between the same two corners all but
  *      the straightest take an inner point (else they are one chord);
  *   2. points: corners once, then the inner points of every line at equal
@@ -414,6 +418,97 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
     }
   }
 
+  // A patch whose loop has three segments in all (three lines of one
+  // segment, or a line opened at its bend and one of one segment), whose
+  // triangle has an angle above 130 degrees (a sliver face of a CAD
+  // tessellation between ridges), could only be one cap: the line of one
+  // segment opposite that corner takes a point where the altitude from it
+  // meets the line (nearest on its host path), so the patch becomes two
+  // triangles with right angles there. Only where the foot lies well inside
+  // the chord.
+  std::vector<double> splitAlong(numberOfLines, -1.0); // i + t on the host path
+  const double obtuse = std::cos(130.0 / 180.0 * 3.141592653589793);
+  for (const auto& patchLoops : patches.Loops)
+  {
+    for (const auto& loop : patchLoops)
+    {
+      // The loop's points in order, each with the line of the segment that
+      // starts there (-1 for the second half of an opened line).
+      std::vector<std::pair<vtkIdType, vtkIdType>> corners; // host vertex, line
+      bool simple = true;
+      for (const vtkRemeshLineUse& use : loop)
+      {
+        const auto& line = features.Lines[use.Line];
+        const vtkIdType start = use.Reversed ? line.Vertices.back() : line.Vertices.front();
+        if (line.Closed || segments[use.Line] > 2 || (segments[use.Line] == 2 && !opened[use.Line]))
+        {
+          simple = false;
+          break;
+        }
+        if (segments[use.Line] == 1)
+        {
+          corners.emplace_back(start, use.Line);
+          continue;
+        }
+        double deviation;
+        const vtkIdType bend = line.Vertices[FarthestFromChord(host, line.Vertices, deviation)];
+        corners.emplace_back(start, -1);
+        corners.emplace_back(bend, -1);
+      }
+      if (!simple || corners.size() != 3)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        // Segment k runs from corner k to corner k + 1; corner k + 2 faces it.
+        const vtkIdType lineId = corners[k].second;
+        if (lineId < 0 || splitAlong[lineId] >= 0.0)
+        {
+          continue;
+        }
+        const vtkRemeshVector b(host.GetPoint(corners[k].first));
+        const vtkRemeshVector c(host.GetPoint(corners[(k + 1) % 3].first));
+        const vtkRemeshVector a(host.GetPoint(corners[(k + 2) % 3].first));
+        const vtkRemeshVector ab = b - a, ac = c - a, bc = c - b;
+        const double lengths2 = ab.Dot(ab) * ac.Dot(ac);
+        if (!(lengths2 > 0.0) || ab.Dot(ac) > obtuse * std::sqrt(lengths2))
+        {
+          continue;
+        }
+        const double foot = (a - b).Dot(bc) / bc.Dot(bc);
+        if (!(foot > 0.15 && foot < 0.85))
+        {
+          continue;
+        }
+        // The foot, then the nearest point of the line's host path.
+        const vtkRemeshVector x = b + bc * foot;
+        const auto& vertices = features.Lines[lineId].Vertices;
+        double best = VTK_DOUBLE_MAX;
+        for (std::size_t i = 0; i + 1 < vertices.size(); ++i)
+        {
+          const vtkRemeshVector p(host.GetPoint(vertices[i]));
+          const vtkRemeshVector d = vtkRemeshVector(host.GetPoint(vertices[i + 1])) - p;
+          const double span = d.Dot(d);
+          const double t = span > 0.0 ? std::min(1.0, std::max(0.0, (x - p).Dot(d) / span)) : 0.0;
+          const vtkRemeshVector r = p + d * t - x;
+          if (r.Dot(r) < best)
+          {
+            best = r.Dot(r);
+            splitAlong[lineId] = static_cast<double>(i) + t;
+          }
+        }
+        const double end = static_cast<double>(vertices.size() - 1);
+        if (!(splitAlong[lineId] > 1e-9 && splitAlong[lineId] < end - 1e-9))
+        {
+          splitAlong[lineId] = -1.0; // at a corner: nothing to split
+          continue;
+        }
+        segments[lineId] = 2;
+      }
+    }
+  }
+
   // Two lines of one segment between the same two corners would be the same
   // chord: where they bound one patch on both sides of a face that is not
   // its own (a scan's one-face hole between two ridge corners, which the
@@ -495,7 +590,25 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
         vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
       along[l].push_back(static_cast<double>(k));
     }
-    for (vtkIdType s = 1; s < segments[l] && !opened[l]; ++s)
+    if (splitAlong[l] >= 0.0 && segments[l] == 2 && !opened[l])
+    {
+      const std::size_t k =
+        std::min(static_cast<std::size_t>(splitAlong[l]), line.Vertices.size() - 2);
+      const double t = splitAlong[l] - static_cast<double>(k);
+      const double* a = host.GetPoint(line.Vertices[k]);
+      const double* b = host.GetPoint(line.Vertices[k + 1]);
+      const double x[3] = {
+        a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])
+      };
+      vtkIdType face;
+      double bary[3];
+      LocateOnEdge(host, line.Edges[k], line.Vertices[k], t, face, bary);
+      ids.push_back(points.Add(x, face, bary, vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
+      along[l].push_back(static_cast<double>(k) + t);
+    }
+    for (vtkIdType s = 1;
+         s < segments[l] && !opened[l] && !(splitAlong[l] >= 0.0 && segments[l] == 2);
+         ++s)
     {
       const double target = step * static_cast<double>(s);
       while (i + 2 < integral.size() && integral[i + 1] < target)

@@ -404,6 +404,28 @@ vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double
   return Make(coordinates, faces);
 }
 
+vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion()
+{
+  // 0-3 the square's corners, 4 B, 5 C, 6 A.
+  auto square = Make({ 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 1, 2, 0, 3, 2, 0, 2, 2.3, 0 },
+    { { 4, 5, 6 },
+      { 0, 1, 5 },
+      { 0, 5, 4 },
+      { 1, 2, 5 },
+      { 5, 2, 6 },
+      { 6, 2, 3 },
+      { 6, 3, 4 },
+      { 4, 3, 0 } });
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
+  {
+    region->InsertNextValue(c == 0 ? 1 : 0);
+  }
+  square->GetCellData()->AddArray(region);
+  return square;
+}
+
 vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap)
 {
   std::vector<double> radii;

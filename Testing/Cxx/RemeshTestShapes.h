@@ -97,6 +97,13 @@ vtkSmartPointer<vtkPolyData> ChamferedBlock(double chamfer);
 /// (one quad per profile segment): where the profile turns by more than
 /// the feature angle, a ridge runs along x.
 vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double, 2>>& profile);
+/// Flat square [0, 4]^2 in z = 0 (8 triangles) with an integer cell array
+/// "Region": 1 on the one face B (1, 2), C (3, 2), A (2, 2.3), whose angle
+/// at A is 146.6 degrees, 0 elsewhere. As a region patch it is one sliver
+/// face between lines: B and C are corners, A is a bend of the line B-A-C
+/// (33 degrees, no corner), as a CAD tessellation's sliver face between
+/// ridges.
+vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion();
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

@@ -701,6 +701,52 @@ TEST(DiscreteSurfaceRemesher, RecoveryKeepsARidgeOfLittleMoreThanTheFeatureAngle
   }
 }
 
+TEST(DiscreteSurfaceRemesher, ASliverFaceBetweenLinesIsSplitAtTheFootOfItsAltitude)
+{
+  // The region patch is one face of 146.6 degrees at A between the corners
+  // B and C; at h = 2.5 its loop is the chord BC and the line B-A-C opened
+  // at A, so the front could only make that one cap (measured without the
+  // split: one triangle of 146.6 degrees). BC takes a point at the foot of the altitude
+  // from A: two triangles with right angles there.
+  auto square = RemeshTestShapes::SquareWithObtuseRegion();
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(square);
+  remesher->SetRegionArrayName("Region");
+  remesher->SetTargetEdgeLength(2.5);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  vtkDataArray* region = result.Mesh->GetCellData()->GetArray("Region");
+  ASSERT_NE(region, nullptr);
+  vtkIdType inRegion = 0;
+  double largest = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    if (region->GetTuple1(c) != 1.0)
+    {
+      continue;
+    }
+    ++inRegion;
+    result.Mesh->GetCellPoints(c, ids);
+    ASSERT_EQ(ids->GetNumberOfIds(), 3);
+    double x[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      result.Mesh->GetPoint(ids->GetId(k), x[k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      double u[3], v[3];
+      vtkMath::Subtract(x[(k + 1) % 3], x[k], u);
+      vtkMath::Subtract(x[(k + 2) % 3], x[k], v);
+      largest = std::max(largest, vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(u, v)));
+    }
+  }
+  EXPECT_EQ(inRegion, 2);
+  EXPECT_LT(largest, 95.0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
 {
   // The arc of the disc runs 0.02 (or 0.1) outside the circle; at h = 0.5
