@@ -51,8 +51,10 @@ void AddValue(vtkFieldData* fieldData, const char* name, double value)
   fieldData->AddArray(array);
 }
 
-// V - E + F of a triangulation (3 ids per triangle; unused points do not count).
-long EulerCharacteristic(const std::vector<vtkIdType>& triangles)
+// V - E + F of a triangulation (3 ids per triangle; unused points do not
+// count), with its edges from vtkRemeshAssembly::Edges.
+long EulerCharacteristic(const std::vector<vtkIdType>& triangles,
+  const std::vector<std::array<vtkIdType, 2>>& edges)
 {
   std::vector<char> used;
   for (vtkIdType id : triangles)
@@ -64,7 +66,7 @@ long EulerCharacteristic(const std::vector<vtkIdType>& triangles)
     used[id] = 1;
   }
   const long v = static_cast<long>(std::count(used.begin(), used.end(), 1));
-  const long e = static_cast<long>(vtkRemeshAssembly::Edges(triangles).size());
+  const long e = static_cast<long>(edges.size());
   return v - e + static_cast<long>(triangles.size() / 3);
 }
 
@@ -95,13 +97,13 @@ vtkIdType CrowdedEdges(const std::vector<vtkIdType>& triangles)
 
 // Each line's points in the assembled mesh (`newIds` from
 // DropUnusedPoints), or none for a pruned line and for one with a segment
-// that is not an edge of `triangles` (an inner line the front gave up).
+// that is not one of the mesh's `edges` (vtkRemeshAssembly::Edges; an inner
+// line the front gave up).
 std::vector<std::vector<vtkIdType>> MeshLinePoints(const vtkRemeshLinePoints& linePoints,
   const std::vector<char>& pruned,
   const std::vector<vtkIdType>& newIds,
-  const std::vector<vtkIdType>& triangles)
+  const std::vector<std::array<vtkIdType, 2>>& edges)
 {
-  const std::vector<std::array<vtkIdType, 2>> edges = vtkRemeshAssembly::Edges(triangles);
   std::vector<std::vector<vtkIdType>> result(linePoints.Points.size());
   for (std::size_t l = 0; l < linePoints.Points.size(); ++l)
   {
@@ -467,8 +469,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshAssembly::DropUnusedPoints(points, triangles, &newIds);
   // Every patch kept its own topology; the whole can still differ where
   // patches touch at a point only (a pinch, a non-manifold vertex on no line).
-  const long hostEuler = EulerCharacteristic(host.Triangles);
-  const long meshEuler = EulerCharacteristic(triangles);
+  const std::vector<std::array<vtkIdType, 2>> meshEdges = vtkRemeshAssembly::Edges(triangles);
+  const long hostEuler =
+    EulerCharacteristic(host.Triangles, vtkRemeshAssembly::Edges(host.Triangles));
+  const long meshEuler = EulerCharacteristic(triangles, meshEdges);
   if (hostEuler != meshEuler)
   {
     vtkIdType hostCrowded = 0;
@@ -506,7 +510,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // segment is an edge of the mesh (not a dangling ridge given up before
   // the front, nor an inner line the front gave up).
   const vtkIdType meshLines = vtkRemeshSurfaceOutput::WriteMeshLines(stages.Features,
-    MeshLinePoints(linePoints, prunedLines, newIds, triangles),
+    MeshLinePoints(linePoints, prunedLines, newIds, meshEdges),
     output->GetPoints(),
     vtkPolyData::GetData(outputVector, 1));
   const double localBand = EdgesInLocalBand(points, triangles, size);

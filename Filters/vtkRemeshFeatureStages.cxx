@@ -250,8 +250,11 @@ vtkIdType vtkRemeshFeatureStages::SuppressNarrowStrips(double width)
   std::vector<char> edges(this->Host.GetNumberOfEdges(), 0);
   for (std::size_t l = 0; l < redundant.size(); ++l)
   {
-    for (const vtkIdType e :
-      redundant[l] ? this->Features.Lines[l].Edges : std::vector<vtkIdType>())
+    if (!redundant[l])
+    {
+      continue;
+    }
+    for (const vtkIdType e : this->Features.Lines[l].Edges)
     {
       edges[e] = this->Features.EdgeKinds[e] == vtkRemeshEdgeKind::Ridge;
     }

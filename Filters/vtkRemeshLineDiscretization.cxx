@@ -590,11 +590,9 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
         vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
       along[l].push_back(static_cast<double>(k));
     }
-    if (splitAlong[l] >= 0.0 && segments[l] == 2 && !opened[l])
+    // A line point at parameter t of the host segment from vertex k to k + 1.
+    auto addOnSegment = [&](std::size_t k, double t)
     {
-      const std::size_t k =
-        std::min(static_cast<std::size_t>(splitAlong[l]), line.Vertices.size() - 2);
-      const double t = splitAlong[l] - static_cast<double>(k);
       const double* a = host.GetPoint(line.Vertices[k]);
       const double* b = host.GetPoint(line.Vertices[k + 1]);
       const double x[3] = {
@@ -605,10 +603,15 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
       LocateOnEdge(host, line.Edges[k], line.Vertices[k], t, face, bary);
       ids.push_back(points.Add(x, face, bary, vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
       along[l].push_back(static_cast<double>(k) + t);
+    };
+    const bool atFoot = splitAlong[l] >= 0.0 && segments[l] == 2 && !opened[l];
+    if (atFoot)
+    {
+      const std::size_t k =
+        std::min(static_cast<std::size_t>(splitAlong[l]), line.Vertices.size() - 2);
+      addOnSegment(k, splitAlong[l] - static_cast<double>(k));
     }
-    for (vtkIdType s = 1;
-         s < segments[l] && !opened[l] && !(splitAlong[l] >= 0.0 && segments[l] == 2);
-         ++s)
+    for (vtkIdType s = 1; s < segments[l] && !opened[l] && !atFoot; ++s)
     {
       const double target = step * static_cast<double>(s);
       while (i + 2 < integral.size() && integral[i + 1] < target)
@@ -616,18 +619,8 @@ vtkRemeshLinePoints vtkRemeshLineDiscretization::Execute(const vtkRemeshHostSurf
         ++i;
       }
       const double span = integral[i + 1] - integral[i];
-      const double t =
-        span > 0.0 ? std::min(1.0, std::max(0.0, (target - integral[i]) / span)) : 0.0;
-      const double* a = host.GetPoint(line.Vertices[i]);
-      const double* b = host.GetPoint(line.Vertices[i + 1]);
-      const double x[3] = {
-        a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])
-      };
-      vtkIdType face;
-      double bary[3];
-      LocateOnEdge(host, line.Edges[i], line.Vertices[i], t, face, bary);
-      ids.push_back(points.Add(x, face, bary, vtkRemeshPointKind::Line, static_cast<vtkIdType>(l)));
-      along[l].push_back(static_cast<double>(i) + t);
+      addOnSegment(
+        i, span > 0.0 ? std::min(1.0, std::max(0.0, (target - integral[i]) / span)) : 0.0);
     }
     ids.push_back(cornerPoint(line.Vertices.back()));
     along[l].push_back(static_cast<double>(line.Vertices.size() - 1));

@@ -936,7 +936,23 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       }
     }
   }
-  for (bool changed = true; changed;)
+  bool changed = true;
+  // The moves of a triangle's points put back.
+  auto undoTriangle = [&](const vtkIdType* ids)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType p = ids[k];
+      if (moved[p])
+      {
+        std::copy(before.begin() + 3 * p, before.begin() + 3 * p + 3, points.X.begin() + 3 * p);
+        moved[p] = 0;
+        undone[p] = 1;
+        changed = true;
+      }
+    }
+  };
+  while (changed)
   {
     changed = false;
     ++counts.Passes;
@@ -960,20 +976,8 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
         continue; // still sharp (a degenerate one is the checks' below)
       }
       ++counts.FlattenedRidges;
-      for (const vtkIdType* ids : { a, c })
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType p = ids[k];
-          if (moved[p])
-          {
-            std::copy(before.begin() + 3 * p, before.begin() + 3 * p + 3, points.X.begin() + 3 * p);
-            moved[p] = 0;
-            undone[p] = 1;
-            changed = true;
-          }
-        }
-      }
+      undoTriangle(a);
+      undoTriangle(c);
     }
     for (std::size_t t = 0; t < numberOfTriangles; ++t)
     {
@@ -1001,17 +1005,7 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       }
       counts.BadTriangles += bad[t] ? 0 : 1;
       bad[t] = 1;
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType p = ids[k];
-        if (moved[p])
-        {
-          std::copy(before.begin() + 3 * p, before.begin() + 3 * p + 3, points.X.begin() + 3 * p);
-          moved[p] = 0;
-          undone[p] = 1;
-          changed = true;
-        }
-      }
+      undoTriangle(ids);
     }
   }
   // 6. No new self-intersection: two triangles that intersect after the moves
