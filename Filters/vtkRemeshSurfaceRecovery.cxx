@@ -19,9 +19,11 @@
  *      normals from facet normals", J. Graphics Tools 4 (1999): a face's
  *      normal times sin(angle) / (|e1| |e2|), exact for a triangulation whose
  *      vertices lie on a sphere. A vertex on a ridge gets one normal per side;
- *   2. tangents: per line and line vertex, where the line's edge there has
- *      two faces whose sides' normals differ by more than 15 degrees, the
- *      direction n1 x n2 in which their tangent planes meet; else the tangent
+ *   2. tangents: per line of two or more edges and line vertex, where the
+ *      line's edge there has two faces whose sides' normals differ by more
+ *      than 15 degrees, the direction n1 x n2 in which their tangent planes
+ *      meet (a line of one edge keeps its chord: nothing says it curves, and
+ *      at corners the sides' normals lean askew); else the tangent
  *      d1/|d1|^2 + d2/|d2|^2 of its two line edges (exact for vertices on a
  *      circle), at an open line's end the tangent of the next vertex
  *      reflected about their chord (the circle through the first three);
@@ -307,8 +309,11 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
   for (std::size_t l = 0; l < features.Lines.size(); ++l)
   {
     const auto& line = features.Lines[l];
-    if (line.Edges.empty())
+    if (line.Edges.size() < 2)
     {
+      // A line of one edge: no inner vertex says that it curves, and where
+      // the sides' normals at its corners average faces that turn away (a
+      // thin wing's edge) their planes meet askew; it keeps its chord.
       continue;
     }
     for (std::size_t i = 0; i < line.Vertices.size(); ++i)
@@ -434,9 +439,8 @@ vtkRemeshSurfaceRecovery::Surface::Surface(const vtkRemeshHostSurface& host,
     // the arcs, and the sides' normals there, averaged over the curved faces
     // round the arc, would bend it (on t13 a 48-long straight ridge bulged
     // by 0.24, 0.18 h at d/100). A line of one edge keeps the chord error
-    // of the surface round it: held straight, the one-edge ridges of the
-    // footbones scan lost more than half their angle on 14 of its 3110
-    // line edges at d/100.
+    // of the surface round it, but its tangents are its chord (pass 2), so
+    // its own curve is straight.
     auto& errors = this->LineEdgeErrors[l];
     errors.assign(n > 0 ? n - 1 : 0, -1.0);
     auto length = [&](std::size_t i, std::size_t j)

@@ -669,3 +669,52 @@ TEST(RemeshSurfaceRecovery, StraightRidgeBetweenArcsStaysStraight)
     EXPECT_LT(arc, 0.5 * arcNone) << "mode " << mode;
   }
 }
+
+TEST(RemeshSurfaceRecovery, LineOfOneEdgeBetweenCornersStaysStraight)
+{
+  // With a corner angle of 5 degrees every vertex of the slab's cap
+  // outlines is a corner (its arcs turn by 15 degrees per facet), so each
+  // straight side is a line of one edge, 8 long, between two corners. The
+  // tangent planes of its two sides meet along a direction that leans
+  // towards the arcs at its ends (the wall's normals there average the flat
+  // side and the first arc facet): the side bowed out by 0.017 (0.07 h)
+  // with either mode (measured without this rule; the thin wings' edges of
+  // aero/x43_hypervehicle.stl moved 0.53 h off their chords alike). A line
+  // of one edge has no inner vertex to say it curves: it stays its chord.
+  auto slab = RemeshTestShapes::RoundedSlab();
+  auto remesh = [&](int mode)
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(slab);
+    remesher->SetTargetEdgeLength(0.25);
+    remesher->SetCornerAngle(5.0);
+    remesher->SetRecoveryMode(mode);
+    remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    return RemeshTestChecks::Update(remesher);
+  };
+  const auto none = remesh(vtkDiscreteSurfaceRemesher::RECOVERY_NONE);
+  ASSERT_EQ(none.Errors, 0) << none.Message;
+  for (int mode :
+    { vtkDiscreteSurfaceRemesher::RECOVERY_QUADRATIC, vtkDiscreteSurfaceRemesher::RECOVERY_CUBIC })
+  {
+    const auto result = remesh(mode);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    ASSERT_EQ(none.Mesh->GetNumberOfPoints(), result.Mesh->GetNumberOfPoints());
+    EXPECT_GT(result.Count("RecoveryMovedPoints"), 0.0) << "mode " << mode;
+    double straight = 0.0;
+    vtkIdType onSides = 0;
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const double* y = none.Mesh->GetPoint(p);
+      const double* x = result.Mesh->GetPoint(p);
+      const bool rim = std::abs(y[2]) < 1e-9 || std::abs(y[2] - 1.0) < 1e-9;
+      if (rim && std::abs(y[0]) < 4.0 && std::abs(std::abs(y[1]) - 1.0) < 1e-9)
+      {
+        ++onSides;
+        straight = std::max(straight, std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]));
+      }
+    }
+    EXPECT_GT(onSides, 60) << "mode " << mode;
+    EXPECT_LT(straight, 1e-9) << "mode " << mode;
+  }
+}
