@@ -405,6 +405,12 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
           beforeLineMoves.Bary.begin() + 3 * p + 3,
           points.Bary.begin() + 3 * p);
       });
+    // The slides and the moves after them (or their undoing) may leave pairs
+    // of triangles that a swap now improves; the round after the slides
+    // moves points only.
+    vtkRemeshImprovement::Adjacency adjacency =
+      vtkRemeshImprovement::BuildAdjacency(linePoints, triangles);
+    improved.Swaps += improvement.Swap(adjacency, trianglePatch, points, triangles);
   }
   // The host face under each triangle (for its cell data).
   for (std::size_t t = 0; t < triangles.size() / 3; ++t)

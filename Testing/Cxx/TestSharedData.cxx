@@ -482,3 +482,22 @@ TEST(SharedData, ANarrowStripIsNotDroppedWhereALineWouldBeLeftInsideOnePatch)
   EXPECT_EQ(result.Messages.find("could not close round"), std::string::npos) << result.Messages;
   EXPECT_LT(result.Count("DistanceMaxOutToInRelative"), 0.5);
 }
+
+TEST(SharedData, SwapsAfterTheLineSlidesOpenTheCapsTheyLeave)
+{
+  // The fran scan at d/100: line points slid between two lines that leave
+  // a corner close together, and the round of moves after the slides left
+  // a cap of 135.9 degrees (measured before) whose longest edge a swap
+  // opens (its neighbour lies in the same plane). A swap pass after the
+  // slides brings the largest angle to 114 degrees.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/fran_cut_vtk.vtp", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshWith(input, 0.01, [](vtkDiscreteSurfaceRemesher*) {});
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_LT(result.Count("MaximumAngle"), 130.0);
+  EXPECT_GT(result.Count("ImprovementLineMoves"), 0.0);
+}
