@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDiscreteSurfaceRemesher.h"
 
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -9,6 +10,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRemeshAdvancingFront.h"
@@ -218,6 +220,7 @@ int vtkDiscreteSurfaceRemesher::FillInputPortInformation(int port, vtkInformatio
 vtkDiscreteSurfaceRemesher::~vtkDiscreteSurfaceRemesher()
 {
   this->SetRegionArrayName(nullptr);
+  this->SetSizeArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -284,14 +287,50 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     line = line >= 0 && prunedLines[line] ? -1 : line; // inner edges from now on
   }
 
+  // Sizes from the input's own data, per host vertex.
+  std::vector<double> dataSizes;
+  if (this->SizeArrayName && this->SizeArrayName[0])
+  {
+    vtkDataArray* array = input->GetPointData()->GetArray(this->SizeArrayName);
+    if (!array)
+    {
+      vtkErrorMacro("Cannot remesh: the input has no point array named '"
+                    << this->SizeArrayName << "' for the sizes (SizeArrayName).");
+      return 0;
+    }
+    if (array->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("Cannot remesh: the size array '"
+                    << this->SizeArrayName << "' has " << array->GetNumberOfComponents()
+                    << " components; one desired edge length per point is expected.");
+      return 0;
+    }
+    const auto& toInput = stages.Prepared.PointToInputPoint;
+    dataSizes.resize(toInput.size());
+    vtkIdType unusable = 0;
+    for (std::size_t v = 0; v < toInput.size(); ++v)
+    {
+      dataSizes[v] = array->GetComponent(toInput[v], 0);
+      unusable += std::isfinite(dataSizes[v]) && dataSizes[v] > 0.0 ? 0 : 1;
+    }
+    if (unusable > 0)
+    {
+      vtkWarningMacro(<< unusable << " of the " << dataSizes.size() << " values of the size array '"
+                      << this->SizeArrayName
+                      << "' are not positive numbers; the target size is used there.");
+    }
+  }
+
   // Where the geometry asks for less than h: curvature and bent lines that
   // the uniform size would cut by more than the chord error (and, with
-  // AdaptiveSize, that it would turn by more than CurvatureAngle), graded.
+  // AdaptiveSize, that it would turn by more than CurvatureAngle), graded;
+  // and the sizes from the input's data.
   timer->StartTimer();
   vtkRemeshSizeFromGeometry::Counts sizeCounts;
-  if (this->AdaptiveSize || this->ChordError > 0.0)
+  if (this->AdaptiveSize || this->ChordError > 0.0 || !dataSizes.empty())
   {
     vtkRemeshSizeFromGeometry geometric;
+    geometric.VertexSizes = dataSizes.empty() ? nullptr : &dataSizes;
     geometric.TurnAngle = this->AdaptiveSize ? this->CurvatureAngle : 0.0;
     geometric.SurfaceChordTolerance = this->ChordError;
     const double adaptiveChord = 0.05; // of h, along lines with AdaptiveSize
@@ -539,6 +578,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "SizeChordError", this->ChordError },
     { "SizeCurvatureSources", static_cast<double>(sizeCounts.CurvatureSources) },
     { "SizeLineSources", static_cast<double>(sizeCounts.LineSources) },
+    { "SizeDataSources", static_cast<double>(sizeCounts.DataSources) },
     { "SizeGridNodes", static_cast<double>(sizeCounts.Nodes) },
     { "SizeSmallestRatio", sizeCounts.SmallestRatio },
     { "MinimumAngleAwayFromCorners", quality.MinimumAngleAwayFromCorners },
@@ -631,6 +671,8 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NarrowStripWidth: " << this->NarrowStripWidth << "\n";
   os << indent << "AdaptiveSize: " << (this->AdaptiveSize ? "On" : "Off") << "\n";
   os << indent << "ChordError: " << this->ChordError << "\n";
+  os << indent << "SizeArrayName: " << (this->SizeArrayName ? this->SizeArrayName : "(none)")
+     << "\n";
   os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";
   os << indent << "SizeGradation: " << this->SizeGradation << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";

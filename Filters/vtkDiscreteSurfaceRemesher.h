@@ -241,6 +241,24 @@ public:
 
   ///@{
   /**
+   * Size from the input's own data: the name of a one-component point
+   * array of desired edge lengths (absolute, in the input's units: a size
+   * from an error estimate, a distance field, a previous mesh's sizes).
+   * Where it asks for less than the target edge length, the size drops to
+   * it (never below a tenth of the target, nor below MinimumEdgeLength) and
+   * grows back by at most SizeGradation per unit distance; the target is the
+   * largest size. Points whose value is not a positive number ask for
+   * nothing (a warning counts them). With AdaptiveSize or a ChordError, the
+   * smallest of the sizes asked for wins. Empty or null (the default): none.
+   * An array that the input does not have, or with more than one
+   * component, is an error.
+   */
+  vtkSetStringMacro(SizeArrayName);
+  vtkGetStringMacro(SizeArrayName);
+  ///@}
+
+  ///@{
+  /**
    * With AdaptiveSize: the largest angle, in degrees, by which the surface
    * may turn along one edge. Range [1, 90]. Default 20.
    */
@@ -353,6 +371,7 @@ private:
   double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;
   double ChordError = 0.0;
+  char* SizeArrayName = nullptr;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   int OutputPointsPrecision = DEFAULT_PRECISION;

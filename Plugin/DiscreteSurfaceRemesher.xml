@@ -38,6 +38,8 @@
         </DataTypeDomain>
         <InputArrayDomain name="region_array" attribute_type="cell" number_of_components="1"
                           optional="1" />
+        <InputArrayDomain name="size_array" attribute_type="point" number_of_components="1"
+                          optional="1" />
         <Documentation>The surface to remesh: polygonal data. Polygons are split
         into triangles, triangle strips unrolled; vertex and line cells are put
         aside with a warning.</Documentation>
@@ -215,6 +217,24 @@
         between nearly coplanar triangles of one patch, never on a line). 0
         keeps only the swaps. Range [0, 20]; default 2.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty command="SetSizeArrayName"
+                            name="SizeArrayName"
+                            label="Size Array"
+                            number_of_elements="1"
+                            default_values="">
+        <ArrayListDomain name="array_list" input_domain_name="size_array" none_string="">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>A one-component point array of desired edge lengths, in
+        the input's units (a size from an error estimate or a distance field).
+        Where it asks for less than the target edge length, the size drops to
+        it (never below a tenth of the target) and grows back by at most Size
+        Gradation per unit distance; the target is the largest size. Points
+        whose value is not a positive number ask for nothing. The empty entry
+        (default) uses none.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty command="SetChordError"
                             name="ChordError"
                             label="Chord Error"
@@ -381,6 +401,7 @@
         <Property name="TargetEdgeLength" />
         <Property name="MinimumEdgeLength" />
         <Property name="MaximumEdgeLength" />
+        <Property name="SizeArrayName" />
       </PropertyGroup>
       <PropertyGroup label="Features">
         <Property name="FeatureAngle" />

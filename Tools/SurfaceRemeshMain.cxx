@@ -62,6 +62,9 @@ Remeshing (without --features-only):
   --chord-error E            smaller edges where triangles or chords of size h would
                              leave the curved input by more than E h (down to h/10,
                              graded; default 0: uniform h everywhere)
+  --size-array NAME          point array of desired edge lengths (absolute); where
+                             below the target, the size drops to it (down to h/10,
+                             graded); the target is the largest size
   --adaptive-size            smaller edges where the surface curves or a line bends
                              (down to h/10, graded; default: off)
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
@@ -103,6 +106,7 @@ struct Options
   double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;
   double ChordError = 0.0;
+  std::string SizeArray;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
@@ -236,6 +240,14 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--adaptive-size")
     {
       options.AdaptiveSize = true;
+    }
+    else if (arg == "--size-array")
+    {
+      options.SizeArray = value();
+      if (options.SizeArray.empty())
+      {
+        BadUsage("--size-array needs a non-empty name");
+      }
     }
     else if (arg == "--chord-error")
     {
@@ -490,6 +502,10 @@ int main(int argc, char* argv[])
     remesher->SetNarrowStripWidth(options.NarrowStripWidth);
     remesher->SetAdaptiveSize(options.AdaptiveSize);
     remesher->SetChordError(options.ChordError);
+    if (!options.SizeArray.empty())
+    {
+      remesher->SetSizeArrayName(options.SizeArray.c_str());
+    }
     remesher->SetCurvatureAngle(options.CurvatureAngle);
     remesher->SetSizeGradation(options.SizeGradation);
     remesher->SetDanglingLineLength(options.DanglingLineLength);
@@ -613,6 +629,8 @@ int main(int argc, char* argv[])
       report.Set("sizing", "gradation", options.SizeGradation);
       report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));
       report.Set("sizing", "line_sources", count("SizeLineSources"));
+      report.Set("sizing", "size_array", options.SizeArray);
+      report.Set("sizing", "data_sources", count("SizeDataSources"));
       report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
       report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));
       report.Set("recovery", "mode", options.Recovery);

@@ -1060,3 +1060,83 @@ TEST(DiscreteSurfaceRemesher, AdaptiveSizeAndCubicRecoveryTogether)
   EXPECT_GT(both.Count("RecoveryMovedPoints"), 0.0);
   EXPECT_LT(farthest(both.Mesh), 0.1 * farthest(uniform.Mesh));
 }
+
+TEST(DiscreteSurfaceRemesher, ASizeArrayOnTheInputSetsTheEdgeLengths)
+{
+  // The unit square (x in [-0.5, 0.5]) asks for 0.03 at its left side and
+  // 0.15 at its right, linearly: at a target of 0.15 the new edges follow
+  // the array, 3-5 times shorter on the left than on the right.
+  auto square = RemeshTestShapes::OpenSquare(60);
+  vtkNew<vtkDoubleArray> sizes;
+  sizes->SetName("Size");
+  for (vtkIdType p = 0; p < square->GetNumberOfPoints(); ++p)
+  {
+    sizes->InsertNextValue(0.03 + 0.12 * (square->GetPoint(p)[0] + 0.5));
+  }
+  square->GetPointData()->AddArray(sizes);
+  auto remesh = [&](const char* name)
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(square);
+    remesher->SetTargetEdgeLength(0.15);
+    remesher->SetSizeArrayName(name);
+    return RemeshTestChecks::Update(remesher);
+  };
+  const auto result = remesh("Size");
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("SizeDataSources"), 100.0);
+  // Mean edge length of the triangles in the left and right fifths.
+  double sum[2] = { 0.0, 0.0 };
+  int count[2] = { 0, 0 };
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    result.Mesh->GetCellPoints(c, ids);
+    double x[3][3], centre = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      result.Mesh->GetPoint(ids->GetId(k), x[k]);
+      centre += x[k][0] / 3.0;
+    }
+    const int side = centre < -0.3 ? 0 : (centre > 0.3 ? 1 : -1);
+    if (side < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[side] += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
+    }
+    ++count[side];
+  }
+  ASSERT_GT(count[0], 0);
+  ASSERT_GT(count[1], 0);
+  const double left = sum[0] / count[0], right = sum[1] / count[1];
+  EXPECT_GT(left, 0.025);
+  EXPECT_LT(left, 0.06);
+  EXPECT_GT(right, 0.1);
+  EXPECT_LT(right, 0.16);
+  EXPECT_GT(result.Count("MeanQuality"), 0.95);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+
+  // An array the input does not have, or of three components, is an error.
+  const auto missing = remesh("NoSuchArray");
+  EXPECT_GT(missing.Errors, 0);
+  EXPECT_NE(missing.Message.find("NoSuchArray"), std::string::npos) << missing.Message;
+  vtkNew<vtkDoubleArray> vectors;
+  vectors->SetName("Vectors");
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(square->GetNumberOfPoints());
+  vectors->Fill(0.1);
+  square->GetPointData()->AddArray(vectors);
+  const auto threeComponents = remesh("Vectors");
+  EXPECT_GT(threeComponents.Errors, 0);
+  EXPECT_NE(threeComponents.Message.find("3 components"), std::string::npos)
+    << threeComponents.Message;
+  // Values that are not positive ask for nothing, with a warning.
+  sizes->SetValue(0, -1.0);
+  sizes->Modified();
+  const auto negative = remesh("Size");
+  EXPECT_EQ(negative.Errors, 0) << negative.Message;
+  EXPECT_NE(negative.Messages.find("not positive numbers"), std::string::npos) << negative.Messages;
+}

@@ -5,7 +5,7 @@ Run with the unpacked pvpython, --force-offscreen-rendering, PYTHONPATH unset:
 """
 import sys
 
-from paraview.simple import (LoadPlugin, OpenDataFile, Sphere, servermanager)
+from paraview.simple import (Calculator, LoadPlugin, OpenDataFile, Sphere, servermanager)
 
 
 def main(plugin, bracket):
@@ -58,6 +58,20 @@ def main(plugin, bracket):
     chord = mesh.GetFieldData().GetArray("SizeChordError").GetValue(0)
     check(chord == 0.05 and mesh.GetNumberOfCells() > coarse,
           "sphere remeshed with Chord Error 0.05: %d cells against %d" % (mesh.GetNumberOfCells(), coarse))
+
+    # Size Array reaches the filter: a point array asking for 0.05-0.15
+    # (below the target 0.3) refines the sphere where it asks.
+    remesher.ChordError = 0.0
+    sized = Calculator(Input=sphere, ResultArrayName="Size", Function="0.1+0.1*coordsX")
+    by_data = remesher_type(Input=sized, TargetEdgeLength=0.3)
+    check(by_data.SizeArray == "", "remesher defaults: Size Array empty")
+    by_data.SizeArray = "Size"
+    by_data.UpdatePipeline()
+    mesh = servermanager.Fetch(by_data)
+    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
+    check(sources > 0 and mesh.GetNumberOfCells() > 2 * coarse,
+          "sphere remeshed with Size Array: %d cells against %d, %d sources"
+          % (mesh.GetNumberOfCells(), coarse, sources))
 
     reader = OpenDataFile(bracket)
     features = features_type(Input=reader)
