@@ -5,6 +5,7 @@ set(classes
 set(private_classes
   vtkRemeshAdvancingFront
   vtkRemeshAssembly
+  vtkRemeshBackgroundSize
   vtkRemeshCornerInsertion
   vtkRemeshFeatureDetection
   vtkRemeshFeatureStages

@@ -3,6 +3,7 @@
 #include "vtkDiscreteSurfaceRemesher.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -15,6 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkRemeshAdvancingFront.h"
 #include "vtkRemeshAssembly.h"
+#include "vtkRemeshBackgroundSize.h"
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshFeatureStages.h"
 #include "vtkRemeshFidelity.h"
@@ -194,7 +196,7 @@ void AddRecoveryValues(vtkFieldData* fieldData,
 //------------------------------------------------------------------------------
 vtkDiscreteSurfaceRemesher::vtkDiscreteSurfaceRemesher()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
 }
 
@@ -211,8 +213,26 @@ void vtkDiscreteSurfaceRemesher::SetFeatureEdgesData(vtkPolyData* lines)
 }
 
 //------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::SetBackgroundMeshConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(2, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::SetBackgroundMeshData(vtkDataSet* mesh)
+{
+  this->SetInputData(2, mesh);
+}
+
+//------------------------------------------------------------------------------
 int vtkDiscreteSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   return vtkRemeshFeatureStages::FillInputPortInformation(port, info);
 }
 
@@ -221,6 +241,7 @@ vtkDiscreteSurfaceRemesher::~vtkDiscreteSurfaceRemesher()
 {
   this->SetRegionArrayName(nullptr);
   this->SetSizeArrayName(nullptr);
+  this->SetBackgroundArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -321,16 +342,39 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
 
+  // Sizes from a background mesh, sampled on the host.
+  vtkRemeshBackgroundSize::Result background;
+  vtkDataSet* backgroundMesh = vtkDataSet::GetData(inputVector[2]);
+  if (backgroundMesh)
+  {
+    vtkRemeshBackgroundSize sampler;
+    sampler.Spacing = 0.5 * h;
+    background = sampler.Execute(host, backgroundMesh, this->BackgroundArrayName);
+    if (!background.Status.Ok)
+    {
+      vtkErrorMacro("Cannot remesh: " << background.Status.Message << ".");
+      return 0;
+    }
+    if (background.Unusable > 0)
+    {
+      vtkWarningMacro(<< background.Unusable << " samples of the background array '"
+                      << this->BackgroundArrayName
+                      << "' are not positive numbers; the target size is used there.");
+    }
+  }
+
   // Where the geometry asks for less than h: curvature and bent lines that
   // the uniform size would cut by more than the chord error (and, with
   // AdaptiveSize, that it would turn by more than CurvatureAngle), graded;
   // and the sizes from the input's data.
   timer->StartTimer();
   vtkRemeshSizeFromGeometry::Counts sizeCounts;
-  if (this->AdaptiveSize || this->ChordError > 0.0 || !dataSizes.empty())
+  if (this->AdaptiveSize || this->ChordError > 0.0 || !dataSizes.empty() ||
+      !background.Samples.empty())
   {
     vtkRemeshSizeFromGeometry geometric;
     geometric.VertexSizes = dataSizes.empty() ? nullptr : &dataSizes;
+    geometric.PointSizes = background.Samples.empty() ? nullptr : &background.Samples;
     geometric.TurnAngle = this->AdaptiveSize ? this->CurvatureAngle : 0.0;
     geometric.SurfaceChordTolerance = this->ChordError;
     const double adaptiveChord = 0.05; // of h, along lines with AdaptiveSize
@@ -579,6 +623,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "SizeCurvatureSources", static_cast<double>(sizeCounts.CurvatureSources) },
     { "SizeLineSources", static_cast<double>(sizeCounts.LineSources) },
     { "SizeDataSources", static_cast<double>(sizeCounts.DataSources) },
+    { "SizeBackgroundOutside", static_cast<double>(background.Outside) },
     { "SizeGridNodes", static_cast<double>(sizeCounts.Nodes) },
     { "SizeSmallestRatio", sizeCounts.SmallestRatio },
     { "MinimumAngleAwayFromCorners", quality.MinimumAngleAwayFromCorners },
@@ -673,6 +718,8 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ChordError: " << this->ChordError << "\n";
   os << indent << "SizeArrayName: " << (this->SizeArrayName ? this->SizeArrayName : "(none)")
      << "\n";
+  os << indent << "BackgroundArrayName: "
+     << (this->BackgroundArrayName ? this->BackgroundArrayName : "(none)") << "\n";
   os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";
   os << indent << "SizeGradation: " << this->SizeGradation << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";

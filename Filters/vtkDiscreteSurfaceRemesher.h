@@ -55,6 +55,8 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkDataSet;
+
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkDiscreteSurfaceRemesher
   : public vtkPolyDataAlgorithm
 {
@@ -259,6 +261,23 @@ public:
 
   ///@{
   /**
+   * Size from a background mesh (optional input port 2: any vtkDataSet, such
+   * as a volume mesh of a previous solution or an image of a distance
+   * field) and the name of its one-component point array of desired edge
+   * lengths (absolute). The array is interpolated at the input's vertices
+   * and at points about h/2 apart on its larger faces; where it asks for
+   * less than the target, the size follows as with SizeArrayName. Parts of
+   * the surface outside the background mesh keep the target. A background
+   * mesh without BackgroundArrayName, or without that array, is an error.
+   */
+  void SetBackgroundMeshConnection(vtkAlgorithmOutput* output);
+  void SetBackgroundMeshData(vtkDataSet* mesh);
+  vtkSetStringMacro(BackgroundArrayName);
+  vtkGetStringMacro(BackgroundArrayName);
+  ///@}
+
+  ///@{
+  /**
    * With AdaptiveSize: the largest angle, in degrees, by which the surface
    * may turn along one edge. Range [1, 90]. Default 20.
    */
@@ -372,6 +391,7 @@ private:
   bool AdaptiveSize = false;
   double ChordError = 0.0;
   char* SizeArrayName = nullptr;
+  char* BackgroundArrayName = nullptr;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   int OutputPointsPrecision = DEFAULT_PRECISION;

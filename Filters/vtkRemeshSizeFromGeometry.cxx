@@ -285,6 +285,13 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
       }
     }
   }
+  if (this->PointSizes)
+  {
+    for (const auto& sample : *this->PointSizes)
+    {
+      addSource(Vec(sample.data()), sample[3] / h, counts.DataSources);
+    }
+  }
   if (sources.empty())
   {
     return nullptr;

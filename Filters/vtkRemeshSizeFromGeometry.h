@@ -35,6 +35,7 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkRemeshTypes.h"                          // for the structs
 
+#include <array> // for std::array
 #include <memory> // for std::shared_ptr
 #include <vector> // for std::vector
 
@@ -53,6 +54,9 @@ public:
   /// point data); where below h, a source at the vertex. Values that are not
   /// positive finite numbers ask for nothing.
   const std::vector<double>* VertexSizes = nullptr;
+  /// Optional: desired sizes at points on the host (x, y, z, size; from a
+  /// background mesh), each a source where below h.
+  const std::vector<std::array<double, 4>>* PointSizes = nullptr;
 
   struct Counts
   {

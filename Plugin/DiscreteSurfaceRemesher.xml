@@ -61,6 +61,41 @@
           <Optional />
         </Hints>
       </InputProperty>
+      <InputProperty command="SetInputConnection" port_index="2" name="BackgroundMesh"
+                     label="Background Mesh" panel_visibility="advanced">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <InputArrayDomain name="background_array" attribute_type="point"
+                          number_of_components="1" optional="1" />
+        <Documentation>Optional dataset (a volume mesh of a previous solution,
+        an image of a distance field) whose point array Background Array holds
+        desired edge lengths: interpolated on the surface, where it asks for
+        less than the target the size follows it, as with Size Array. Default
+        none.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty command="SetBackgroundArrayName"
+                            name="BackgroundArrayName"
+                            label="Background Array"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" input_domain_name="background_array" none_string="">
+          <RequiredProperties>
+            <Property function="Input" name="BackgroundMesh" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The one-component point array of the Background Mesh
+        that holds the desired edge lengths (absolute). Needed when a
+        background mesh is given.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty command="SetRelativeEdgeLength"
                             name="RelativeEdgeLength"
                             label="Relative Edge Length"
@@ -402,6 +437,8 @@
         <Property name="MinimumEdgeLength" />
         <Property name="MaximumEdgeLength" />
         <Property name="SizeArrayName" />
+        <Property name="BackgroundMesh" />
+        <Property name="BackgroundArrayName" />
       </PropertyGroup>
       <PropertyGroup label="Features">
         <Property name="FeatureAngle" />

@@ -4,6 +4,8 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -18,6 +20,7 @@
 #include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
+#include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -418,6 +421,64 @@ Messages TakeVTKMessages()
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkDataSet> ReadDataSet(const std::string& path, std::string& error)
+{
+  std::string lower = path;
+  std::transform(lower.begin(),
+    lower.end(),
+    lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  auto endsWith = [&](const std::string& tail)
+  {
+    return lower.size() >= tail.size() &&
+           lower.compare(lower.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (endsWith(".vtu") || endsWith(".vti") || endsWith(".vts") || endsWith(".vtr"))
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+    {
+      error = "cannot open '" + path + "': " + std::strerror(errno);
+      return nullptr;
+    }
+    auto xml = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    xml->SetFileName(path.c_str());
+    reader = xml;
+  }
+  else if (endsWith(".vtk"))
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+    {
+      error = "cannot open '" + path + "': " + std::strerror(errno);
+      return nullptr;
+    }
+    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
+  }
+  else
+  {
+    return ReadSurface(path, error);
+  }
+  CaptureVTKMessages();
+  TakeVTKMessages();
+  reader->Update();
+  const Messages messages = TakeVTKMessages();
+  vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!data || data->GetNumberOfPoints() == 0)
+  {
+    error = "'" + path + "' holds no dataset with points" +
+            (messages.Errors.empty() ? std::string() : ": " + messages.Errors.front());
+    return nullptr;
+  }
+  vtkSmartPointer<vtkDataSet> result;
+  result.TakeReference(data->NewInstance());
+  result->ShallowCopy(data);
+  return result;
+}
+
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& error)
 {
   CaptureVTKMessages();

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataSet;
 class vtkPolyData;
 
 namespace surface_remesh
@@ -43,6 +44,11 @@ Messages TakeVTKMessages();
 
 /// Reads a surface. On failure returns nullptr and sets `error`.
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& error);
+
+/// Reads any dataset (a background mesh): VTK XML files (.vtu .vti .vts .vtr
+/// .vtp), legacy .vtk, or a surface format. On failure returns nullptr and
+/// sets `error`.
+vtkSmartPointer<vtkDataSet> ReadDataSet(const std::string& path, std::string& error);
 
 /// Writes a surface (binary where the format has it). False and `error` on failure.
 bool WriteSurface(const std::string& path, vtkPolyData* data, std::string& error);

@@ -13,6 +13,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDiscreteSurfaceRemesher.h"
 #include "vtkFieldData.h"
 #include "vtkPolyData.h"
@@ -65,6 +66,9 @@ Remeshing (without --features-only):
   --size-array NAME          point array of desired edge lengths (absolute); where
                              below the target, the size drops to it (down to h/10,
                              graded); the target is the largest size
+  --background-mesh FILE     a dataset (.vtu .vti .vts .vtr .vtp .vtk, or a surface)
+                             whose point array --background-array NAME holds
+                             desired edge lengths, used like --size-array
   --adaptive-size            smaller edges where the surface curves or a line bends
                              (down to h/10, graded; default: off)
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
@@ -107,6 +111,8 @@ struct Options
   bool AdaptiveSize = false;
   double ChordError = 0.0;
   std::string SizeArray;
+  std::string BackgroundMesh;
+  std::string BackgroundArray;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
@@ -248,6 +254,14 @@ Options ParseArguments(int argc, char* argv[])
       {
         BadUsage("--size-array needs a non-empty name");
       }
+    }
+    else if (arg == "--background-mesh")
+    {
+      options.BackgroundMesh = value();
+    }
+    else if (arg == "--background-array")
+    {
+      options.BackgroundArray = value();
     }
     else if (arg == "--chord-error")
     {
@@ -471,6 +485,7 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> surface = recovery->GetOutput(0);
   vtkSmartPointer<vtkPolyData> lines = recovery->GetOutput(1);
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  vtkSmartPointer<vtkDataSet> background;
   if (!options.FeaturesOnly)
   {
     remesher->SetInputData(input);
@@ -505,6 +520,17 @@ int main(int argc, char* argv[])
     if (!options.SizeArray.empty())
     {
       remesher->SetSizeArrayName(options.SizeArray.c_str());
+    }
+    if (!options.BackgroundMesh.empty())
+    {
+      std::string backgroundError;
+      background = surface_remesh::ReadDataSet(options.BackgroundMesh, backgroundError);
+      if (!background)
+      {
+        Fail("background mesh: " + backgroundError);
+      }
+      remesher->SetBackgroundMeshData(background);
+      remesher->SetBackgroundArrayName(options.BackgroundArray.c_str());
     }
     remesher->SetCurvatureAngle(options.CurvatureAngle);
     remesher->SetSizeGradation(options.SizeGradation);
@@ -631,6 +657,8 @@ int main(int argc, char* argv[])
       report.Set("sizing", "line_sources", count("SizeLineSources"));
       report.Set("sizing", "size_array", options.SizeArray);
       report.Set("sizing", "data_sources", count("SizeDataSources"));
+      report.Set("sizing", "background_mesh", options.BackgroundMesh);
+      report.Set("sizing", "background_outside", count("SizeBackgroundOutside"));
       report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
       report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));
       report.Set("recovery", "mode", options.Recovery);

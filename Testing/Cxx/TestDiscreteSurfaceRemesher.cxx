@@ -16,6 +16,7 @@
 #include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -1139,4 +1140,72 @@ TEST(DiscreteSurfaceRemesher, ASizeArrayOnTheInputSetsTheEdgeLengths)
   const auto negative = remesh("Size");
   EXPECT_EQ(negative.Errors, 0) << negative.Message;
   EXPECT_NE(negative.Messages.find("not positive numbers"), std::string::npos) << negative.Messages;
+}
+
+TEST(DiscreteSurfaceRemesher, ABackgroundMeshSetsTheEdgeLengths)
+{
+  // An image over the square carries the same sizes, 0.03 at x = -0.5 to
+  // 0.15 at x = 0.5. The input is coarse (4 x 4 quads, faces 0.25-0.35
+  // long): the background is probed at points h/2 apart on its faces, so
+  // the sizes inside them count, not only at its 25 vertices.
+  auto square = RemeshTestShapes::OpenSquare(4);
+  vtkNew<vtkImageData> image;
+  image->SetOrigin(-0.6, -0.6, -0.1);
+  image->SetSpacing(0.05, 0.05, 0.1);
+  image->SetDimensions(25, 25, 3);
+  vtkNew<vtkDoubleArray> sizes;
+  sizes->SetName("Size");
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    const double x = std::max(-0.5, std::min(0.5, image->GetPoint(p)[0]));
+    sizes->InsertNextValue(0.03 + 0.12 * (x + 0.5));
+  }
+  image->GetPointData()->AddArray(sizes);
+  auto remesh = [&](const char* name)
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(square);
+    remesher->SetBackgroundMeshData(image);
+    remesher->SetBackgroundArrayName(name);
+    remesher->SetTargetEdgeLength(0.15);
+    return RemeshTestChecks::Update(remesher);
+  };
+  const auto result = remesh("Size");
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("SizeDataSources"), 25.0); // more than the vertices
+  EXPECT_EQ(result.Count("SizeBackgroundOutside"), 0.0);
+  double sum[2] = { 0.0, 0.0 };
+  int count[2] = { 0, 0 };
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    result.Mesh->GetCellPoints(c, ids);
+    double x[3][3], centre = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      result.Mesh->GetPoint(ids->GetId(k), x[k]);
+      centre += x[k][0] / 3.0;
+    }
+    const int side = centre < -0.3 ? 0 : (centre > 0.3 ? 1 : -1);
+    for (int k = 0; k < 3 && side >= 0; ++k)
+    {
+      sum[side] += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
+    }
+    count[side < 0 ? 0 : side] += side < 0 ? 0 : 1;
+  }
+  ASSERT_GT(count[0], 0);
+  ASSERT_GT(count[1], 0);
+  const double left = sum[0] / count[0], right = sum[1] / count[1];
+  EXPECT_GT(left, 0.025);
+  EXPECT_LT(left, 0.06);
+  EXPECT_GT(right, 0.1);
+  EXPECT_LT(right, 0.16);
+  // A background mesh without the array's name, or with a name it does not
+  // have, is an error.
+  const auto unnamed = remesh(nullptr);
+  EXPECT_GT(unnamed.Errors, 0);
+  EXPECT_NE(unnamed.Message.find("BackgroundArrayName"), std::string::npos) << unnamed.Message;
+  const auto missing = remesh("NoSuchArray");
+  EXPECT_GT(missing.Errors, 0);
+  EXPECT_NE(missing.Message.find("NoSuchArray"), std::string::npos) << missing.Message;
 }

@@ -5,7 +5,7 @@ Run with the unpacked pvpython, --force-offscreen-rendering, PYTHONPATH unset:
 """
 import sys
 
-from paraview.simple import (Calculator, LoadPlugin, OpenDataFile, Sphere, servermanager)
+from paraview.simple import (Calculator, LoadPlugin, OpenDataFile, Sphere, Wavelet, servermanager)
 
 
 def main(plugin, bracket):
@@ -71,6 +71,20 @@ def main(plugin, bracket):
     sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
     check(sources > 0 and mesh.GetNumberOfCells() > 2 * coarse,
           "sphere remeshed with Size Array: %d cells against %d, %d sources"
+          % (mesh.GetNumberOfCells(), coarse, sources))
+
+    # Background Mesh reaches the filter: the same sizes from an image
+    # round the sphere (its Size point array).
+    image = Calculator(Input=Wavelet(WholeExtent=[-6, 6, -6, 6, -6, 6]),
+                       ResultArrayName="Size", Function="0.1+0.01*coordsX")
+    by_background = remesher_type(Input=sphere, TargetEdgeLength=0.3, BackgroundMesh=image)
+    check(by_background.BackgroundArray == "", "remesher defaults: Background Array empty")
+    by_background.BackgroundArray = "Size"
+    by_background.UpdatePipeline()
+    mesh = servermanager.Fetch(by_background)
+    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
+    check(sources > 0 and mesh.GetNumberOfCells() > 2 * coarse,
+          "sphere remeshed with a Background Mesh: %d cells against %d, %d sources"
           % (mesh.GetNumberOfCells(), coarse, sources))
 
     reader = OpenDataFile(bracket)

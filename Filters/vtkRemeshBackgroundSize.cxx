@@ -1,0 +1,124 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshBackgroundSize.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
+#include "vtkRemeshHostSurface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+//------------------------------------------------------------------------------
+vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemeshHostSurface& host,
+  vtkDataSet* background,
+  const char* arrayName) const
+{
+  Result result;
+  const std::string name = arrayName ? arrayName : "";
+  if (!background || background->GetNumberOfPoints() == 0)
+  {
+    result.Status = { false, "the background mesh is empty" };
+    return result;
+  }
+  vtkDataArray* values =
+    name.empty() ? nullptr : background->GetPointData()->GetArray(name.c_str());
+  if (!values)
+  {
+    result.Status = { false,
+      name.empty() ? std::string("a background mesh needs BackgroundArrayName, the point array of "
+                                 "its desired edge lengths")
+                   : "the background mesh has no point array named '" + name + "'" };
+    return result;
+  }
+  if (values->GetNumberOfComponents() != 1)
+  {
+    result.Status = { false,
+      "the background array '" + name + "' has " + std::to_string(values->GetNumberOfComponents()) +
+        " components; one desired edge length per point is expected" };
+    return result;
+  }
+  // Samples: the host's vertices, then inner points of a barycentric grid
+  // on each face longer than the spacing.
+  vtkNew<vtkPoints> samples;
+  samples->SetDataTypeToDouble();
+  for (vtkIdType v = 0; v < host.GetNumberOfPoints(); ++v)
+  {
+    if (host.VertexFaces.GetRowSize(v) > 0)
+    {
+      samples->InsertNextPoint(host.GetPoint(v));
+    }
+  }
+  const double spacing = this->Spacing > 0.0 ? this->Spacing : 1.0;
+  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
+  {
+    const double* x[3];
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = host.GetPoint(host.Triangles[3 * f + k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = x[k];
+      const double* b = x[(k + 1) % 3];
+      longest = std::max(longest,
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                  (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    const int n = std::min(64, static_cast<int>(std::ceil(longest / spacing)));
+    for (int i = 0; i <= n && n > 1; ++i)
+    {
+      for (int j = 0; i + j <= n; ++j)
+      {
+        if ((i == 0 && j == 0) || (i == n) || (j == n))
+        {
+          continue; // the face's corners
+        }
+        const double u = static_cast<double>(i) / n, w = static_cast<double>(j) / n;
+        const double p[3] = { x[0][0] + u * (x[1][0] - x[0][0]) + w * (x[2][0] - x[0][0]),
+          x[0][1] + u * (x[1][1] - x[0][1]) + w * (x[2][1] - x[0][1]),
+          x[0][2] + u * (x[1][2] - x[0][2]) + w * (x[2][2] - x[0][2]) };
+        samples->InsertNextPoint(p);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(samples);
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(cloud);
+  probe->SetSourceData(background);
+  probe->Update();
+  vtkDataSet* probed = probe->GetOutput();
+  vtkDataArray* sizes = probed->GetPointData()->GetArray(name.c_str());
+  vtkDataArray* valid = probed->GetPointData()->GetArray(probe->GetValidPointMaskArrayName());
+  if (!sizes)
+  {
+    result.Status = { false, "the background array '" + name + "' could not be probed" };
+    return result;
+  }
+  result.Samples.reserve(static_cast<std::size_t>(samples->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < samples->GetNumberOfPoints(); ++p)
+  {
+    if (valid && valid->GetComponent(p, 0) == 0.0)
+    {
+      ++result.Outside;
+      continue;
+    }
+    const double s = sizes->GetComponent(p, 0);
+    if (!(std::isfinite(s) && s > 0.0))
+    {
+      ++result.Unusable;
+      continue;
+    }
+    const double* x = samples->GetPoint(p);
+    result.Samples.push_back({ { x[0], x[1], x[2], s } });
+  }
+  return result;
+}
