@@ -225,6 +225,33 @@ void vtkDiscreteSurfaceRemesher::SetBackgroundMeshData(vtkDataSet* mesh)
 }
 
 //------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::AddSizeSource(double x,
+  double y,
+  double z,
+  double radius,
+  double size)
+{
+  if (!(radius >= 0.0) || !(size > 0.0) || !std::isfinite(x + y + z + radius + size))
+  {
+    vtkErrorMacro("AddSizeSource: the radius (" << radius << ") must be at least 0 and the size ("
+                                                << size << ") positive; source ignored.");
+    return;
+  }
+  this->SizeSources.insert(this->SizeSources.end(), { x, y, z, radius, size });
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkDiscreteSurfaceRemesher::RemoveAllSizeSources()
+{
+  if (!this->SizeSources.empty())
+  {
+    this->SizeSources.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkDiscreteSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 2)
@@ -360,6 +387,36 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       vtkWarningMacro(<< background.Unusable << " samples of the background array '"
                       << this->BackgroundArrayName
                       << "' are not positive numbers; the target size is used there.");
+    }
+  }
+
+  // Point sources of size: the host's samples within their radius.
+  if (!this->SizeSources.empty())
+  {
+    const std::vector<std::array<double, 3>> samples =
+      vtkRemeshBackgroundSize::SamplePoints(host, 0.5 * h);
+    for (std::size_t s = 0; s + 4 < this->SizeSources.size(); s += 5)
+    {
+      const double* source = this->SizeSources.data() + s;
+      const double reach = std::max(source[3], 0.25 * h);
+      vtkIdType touched = 0;
+      for (const auto& x : samples)
+      {
+        const double d2 = (x[0] - source[0]) * (x[0] - source[0]) +
+                          (x[1] - source[1]) * (x[1] - source[1]) +
+                          (x[2] - source[2]) * (x[2] - source[2]);
+        if (d2 <= reach * reach)
+        {
+          background.Samples.push_back({ { x[0], x[1], x[2], source[4] } });
+          ++touched;
+        }
+      }
+      if (touched == 0)
+      {
+        vtkWarningMacro("Size source " << s / 5 << " at (" << source[0] << ", " << source[1] << ", "
+                                       << source[2] << ") with radius " << source[3]
+                                       << " reaches no part of the surface.");
+      }
     }
   }
 
@@ -718,6 +775,7 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ChordError: " << this->ChordError << "\n";
   os << indent << "SizeArrayName: " << (this->SizeArrayName ? this->SizeArrayName : "(none)")
      << "\n";
+  os << indent << "SizeSources: " << this->GetNumberOfSizeSources() << "\n";
   os << indent << "BackgroundArrayName: "
      << (this->BackgroundArrayName ? this->BackgroundArrayName : "(none)") << "\n";
   os << indent << "CurvatureAngle: " << this->CurvatureAngle << "\n";

@@ -55,6 +55,8 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // for std::vector
+
 class vtkDataSet;
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkDiscreteSurfaceRemesher
@@ -278,6 +280,21 @@ public:
 
   ///@{
   /**
+   * Point sources of size: within `radius` of (x, y, z) the edge length is
+   * at most `size` (absolute), and beyond it grows back by at most
+   * SizeGradation per unit distance (never below a tenth of the target nor
+   * MinimumEdgeLength); a radius below a quarter of the target counts as
+   * that. A negative radius or a size that is not positive
+   * is rejected with an error; a source that reaches no part of the
+   * surface is a warning.
+   */
+  void AddSizeSource(double x, double y, double z, double radius, double size);
+  void RemoveAllSizeSources();
+  int GetNumberOfSizeSources() const { return static_cast<int>(this->SizeSources.size() / 5); }
+  ///@}
+
+  ///@{
+  /**
    * With AdaptiveSize: the largest angle, in degrees, by which the surface
    * may turn along one edge. Range [1, 90]. Default 20.
    */
@@ -392,6 +409,7 @@ private:
   double ChordError = 0.0;
   char* SizeArrayName = nullptr;
   char* BackgroundArrayName = nullptr;
+  std::vector<double> SizeSources; // x, y, z, radius, size per source
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   int OutputPointsPrecision = DEFAULT_PRECISION;

@@ -16,6 +16,58 @@
 #include <string>
 
 //------------------------------------------------------------------------------
+std::vector<std::array<double, 3>> vtkRemeshBackgroundSize::SamplePoints(
+  const vtkRemeshHostSurface& host,
+  double spacing)
+{
+  // The host's vertices, then inner points of a barycentric grid on each
+  // face longer than the spacing.
+  std::vector<std::array<double, 3>> samples;
+  for (vtkIdType v = 0; v < host.GetNumberOfPoints(); ++v)
+  {
+    if (host.VertexFaces.GetRowSize(v) > 0)
+    {
+      const double* x = host.GetPoint(v);
+      samples.push_back({ { x[0], x[1], x[2] } });
+    }
+  }
+  spacing = spacing > 0.0 ? spacing : 1.0;
+  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
+  {
+    const double* x[3];
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = host.GetPoint(host.Triangles[3 * f + k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = x[k];
+      const double* b = x[(k + 1) % 3];
+      longest = std::max(longest,
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                  (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    const int n = std::min(64, static_cast<int>(std::ceil(longest / spacing)));
+    for (int i = 0; i <= n && n > 1; ++i)
+    {
+      for (int j = 0; i + j <= n; ++j)
+      {
+        if ((i == 0 && j == 0) || i == n || j == n)
+        {
+          continue; // the face's corners
+        }
+        const double u = static_cast<double>(i) / n, w = static_cast<double>(j) / n;
+        samples.push_back({ { x[0][0] + u * (x[1][0] - x[0][0]) + w * (x[2][0] - x[0][0]),
+          x[0][1] + u * (x[1][1] - x[0][1]) + w * (x[2][1] - x[0][1]),
+          x[0][2] + u * (x[1][2] - x[0][2]) + w * (x[2][2] - x[0][2]) } });
+      }
+    }
+  }
+  return samples;
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemeshHostSurface& host,
   vtkDataSet* background,
   const char* arrayName) const
@@ -44,50 +96,11 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemesh
         " components; one desired edge length per point is expected" };
     return result;
   }
-  // Samples: the host's vertices, then inner points of a barycentric grid
-  // on each face longer than the spacing.
   vtkNew<vtkPoints> samples;
   samples->SetDataTypeToDouble();
-  for (vtkIdType v = 0; v < host.GetNumberOfPoints(); ++v)
+  for (const auto& x : SamplePoints(host, this->Spacing))
   {
-    if (host.VertexFaces.GetRowSize(v) > 0)
-    {
-      samples->InsertNextPoint(host.GetPoint(v));
-    }
-  }
-  const double spacing = this->Spacing > 0.0 ? this->Spacing : 1.0;
-  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
-  {
-    const double* x[3];
-    double longest = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      x[k] = host.GetPoint(host.Triangles[3 * f + k]);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      const double* a = x[k];
-      const double* b = x[(k + 1) % 3];
-      longest = std::max(longest,
-        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                  (a[2] - b[2]) * (a[2] - b[2])));
-    }
-    const int n = std::min(64, static_cast<int>(std::ceil(longest / spacing)));
-    for (int i = 0; i <= n && n > 1; ++i)
-    {
-      for (int j = 0; i + j <= n; ++j)
-      {
-        if ((i == 0 && j == 0) || (i == n) || (j == n))
-        {
-          continue; // the face's corners
-        }
-        const double u = static_cast<double>(i) / n, w = static_cast<double>(j) / n;
-        const double p[3] = { x[0][0] + u * (x[1][0] - x[0][0]) + w * (x[2][0] - x[0][0]),
-          x[0][1] + u * (x[1][1] - x[0][1]) + w * (x[2][1] - x[0][1]),
-          x[0][2] + u * (x[1][2] - x[0][2]) + w * (x[2][2] - x[0][2]) };
-        samples->InsertNextPoint(p);
-      }
-    }
+    samples->InsertNextPoint(x.data());
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(samples);

@@ -41,6 +41,11 @@ public:
   Result Execute(const vtkRemeshHostSurface& host,
     vtkDataSet* background,
     const char* arrayName) const;
+
+  /// The host's vertices and, on faces longer than `spacing`, the inner
+  /// points of a barycentric grid about that far apart.
+  static std::vector<std::array<double, 3>> SamplePoints(const vtkRemeshHostSurface& host,
+    double spacing);
 };
 
 #endif

@@ -96,6 +96,20 @@
         that holds the desired edge lengths (absolute). Needed when a
         background mesh is given.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty command="AddSizeSource"
+                            clean_command="RemoveAllSizeSources"
+                            name="SizeSources"
+                            label="Size Sources"
+                            repeat_command="1"
+                            number_of_elements_per_command="5"
+                            number_of_elements="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" />
+        <Documentation>Point sources of size, five numbers each: x, y, z,
+        radius, size. Within the radius of the point the edge length is at
+        most the size (absolute), and beyond it grows back by at most Size
+        Gradation per unit distance. Default none.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty command="SetRelativeEdgeLength"
                             name="RelativeEdgeLength"
                             label="Relative Edge Length"
@@ -439,6 +453,7 @@
         <Property name="SizeArrayName" />
         <Property name="BackgroundMesh" />
         <Property name="BackgroundArrayName" />
+        <Property name="SizeSources" />
       </PropertyGroup>
       <PropertyGroup label="Features">
         <Property name="FeatureAngle" />

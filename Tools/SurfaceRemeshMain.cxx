@@ -22,11 +22,13 @@
 #include "vtkTimerLog.h"
 #include "vtkVersion.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <malloc.h>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -69,6 +71,8 @@ Remeshing (without --features-only):
   --background-mesh FILE     a dataset (.vtu .vti .vts .vtr .vtp .vtk, or a surface)
                              whose point array --background-array NAME holds
                              desired edge lengths, used like --size-array
+  --size-source X,Y,Z,R,S    edges at most S long within R of (X, Y, Z), graded beyond
+                             (repeatable)
   --adaptive-size            smaller edges where the surface curves or a line bends
                              (down to h/10, graded; default: off)
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
@@ -113,6 +117,7 @@ struct Options
   std::string SizeArray;
   std::string BackgroundMesh;
   std::string BackgroundArray;
+  std::vector<std::array<double, 5>> SizeSources;
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
@@ -262,6 +267,32 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--background-array")
     {
       options.BackgroundArray = value();
+    }
+    else if (arg == "--size-source")
+    {
+      // X,Y,Z,RADIUS,SIZE
+      const std::string text = value();
+      std::array<double, 5> source{};
+      std::stringstream stream(text);
+      std::string item;
+      int k = 0;
+      while (std::getline(stream, item, ',') && k < 6)
+      {
+        char* end = nullptr;
+        const double number = std::strtod(item.c_str(), &end);
+        if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(number) || k > 4)
+        {
+          k = 6;
+          break;
+        }
+        source[k++] = number;
+      }
+      if (k != 5 || source[3] < 0.0 || !(source[4] > 0.0))
+      {
+        BadUsage(
+          "--size-source needs X,Y,Z,RADIUS,SIZE (radius >= 0, size > 0), got '" + text + "'");
+      }
+      options.SizeSources.push_back(source);
     }
     else if (arg == "--chord-error")
     {
@@ -521,6 +552,10 @@ int main(int argc, char* argv[])
     {
       remesher->SetSizeArrayName(options.SizeArray.c_str());
     }
+    for (const auto& source : options.SizeSources)
+    {
+      remesher->AddSizeSource(source[0], source[1], source[2], source[3], source[4]);
+    }
     if (!options.BackgroundMesh.empty())
     {
       std::string backgroundError;
@@ -658,6 +693,7 @@ int main(int argc, char* argv[])
       report.Set("sizing", "size_array", options.SizeArray);
       report.Set("sizing", "data_sources", count("SizeDataSources"));
       report.Set("sizing", "background_mesh", options.BackgroundMesh);
+      report.Set("sizing", "size_sources", static_cast<double>(options.SizeSources.size()));
       report.Set("sizing", "background_outside", count("SizeBackgroundOutside"));
       report.Set("sizing", "grid_nodes", count("SizeGridNodes"));
       report.Set("sizing", "smallest_ratio", count("SizeSmallestRatio"));

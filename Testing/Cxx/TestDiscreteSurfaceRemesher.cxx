@@ -1209,3 +1209,60 @@ TEST(DiscreteSurfaceRemesher, ABackgroundMeshSetsTheEdgeLengths)
   EXPECT_GT(missing.Errors, 0);
   EXPECT_NE(missing.Message.find("NoSuchArray"), std::string::npos) << missing.Message;
 }
+
+TEST(DiscreteSurfaceRemesher, ASizeSourceRefinesRoundItsCentre)
+{
+  // A source of 0.02 within 0.1 of the square's centre, at a target of
+  // 0.15: the edges there are near 0.02-0.04 and grow back with distance.
+  auto square = RemeshTestShapes::OpenSquare(4);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(square);
+  remesher->SetTargetEdgeLength(0.15);
+  remesher->AddSizeSource(0.0, 0.0, 0.0, 0.1, 0.02);
+  EXPECT_EQ(remesher->GetNumberOfSizeSources(), 1);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("SizeDataSources"), 0.0);
+  double near = 0.0, far = 0.0;
+  int nearCount = 0, farCount = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    result.Mesh->GetCellPoints(c, ids);
+    double x[3][3], centre[2] = { 0.0, 0.0 }, length = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      result.Mesh->GetPoint(ids->GetId(k), x[k]);
+      centre[0] += x[k][0] / 3.0;
+      centre[1] += x[k][1] / 3.0;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      length += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
+    }
+    const double r = std::hypot(centre[0], centre[1]);
+    if (r < 0.1)
+    {
+      near += length;
+      ++nearCount;
+    }
+    else if (r > 0.45)
+    {
+      far += length;
+      ++farCount;
+    }
+  }
+  ASSERT_GT(nearCount, 0);
+  ASSERT_GT(farCount, 0);
+  EXPECT_LT(near / nearCount, 0.04);
+  EXPECT_GT(far / farCount, 0.1);
+  // Invalid sources are refused with an error, and the filter keeps the valid one.
+  vtkNew<RemeshTestChecks::MessageCounter> messages;
+  messages->Watch(remesher);
+  remesher->AddSizeSource(0.0, 0.0, 0.0, -1.0, 0.02);
+  remesher->AddSizeSource(0.0, 0.0, 0.0, 0.1, 0.0);
+  EXPECT_EQ(messages->Errors, 2);
+  EXPECT_EQ(remesher->GetNumberOfSizeSources(), 1);
+  remesher->RemoveAllSizeSources();
+  EXPECT_EQ(remesher->GetNumberOfSizeSources(), 0);
+}

@@ -87,6 +87,17 @@ def main(plugin, bracket):
           "sphere remeshed with a Background Mesh: %d cells against %d, %d sources"
           % (mesh.GetNumberOfCells(), coarse, sources))
 
+    # Size Sources reach the filter: 0.05 within 0.2 of a point on the sphere.
+    by_source = remesher_type(Input=sphere, TargetEdgeLength=0.3)
+    check(len(by_source.SizeSources) == 0, "remesher defaults: no Size Sources")
+    by_source.SizeSources = [0.5, 0.0, 0.0, 0.2, 0.05]
+    by_source.UpdatePipeline()
+    mesh = servermanager.Fetch(by_source)
+    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
+    check(sources > 0 and mesh.GetNumberOfCells() > coarse,
+          "sphere remeshed with a Size Source: %d cells against %d, %d samples"
+          % (mesh.GetNumberOfCells(), coarse, sources))
+
     reader = OpenDataFile(bracket)
     features = features_type(Input=reader)
     features.UpdatePipeline()
