@@ -382,6 +382,11 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       vtkErrorMacro("Cannot remesh: " << background.Status.Message << ".");
       return 0;
     }
+    if (background.Samples.empty() && background.Outside > 0)
+    {
+      vtkWarningMacro("The background mesh covers no part of the surface ("
+                      << background.Outside << " samples outside it); the target size is used.");
+    }
     if (background.Unusable > 0)
     {
       vtkWarningMacro(<< background.Unusable << " samples of the background array '"

@@ -1208,6 +1208,14 @@ TEST(DiscreteSurfaceRemesher, ABackgroundMeshSetsTheEdgeLengths)
   const auto missing = remesh("NoSuchArray");
   EXPECT_GT(missing.Errors, 0);
   EXPECT_NE(missing.Message.find("NoSuchArray"), std::string::npos) << missing.Message;
+  // A background far from the surface: a warning, and the target size.
+  image->SetOrigin(10.0, 10.0, 10.0);
+  image->Modified();
+  const auto away = remesh("Size");
+  EXPECT_EQ(away.Errors, 0) << away.Message;
+  EXPECT_NE(away.Messages.find("covers no part of the surface"), std::string::npos)
+    << away.Messages;
+  EXPECT_GT(away.Count("SizeBackgroundOutside"), 0.0);
 }
 
 TEST(DiscreteSurfaceRemesher, ASizeSourceRefinesRoundItsCentre)
