@@ -335,8 +335,9 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     line = line >= 0 && prunedLines[line] ? -1 : line; // inner edges from now on
   }
 
-  // Sizes from the input's own data, per host vertex.
-  std::vector<double> dataSizes;
+  // Sizes from data: the input's point array at the host's vertices, a
+  // background mesh's array and point sources at samples of the host.
+  vtkRemeshBackgroundSize::Sizes dataSizes;
   if (this->SizeArrayName && this->SizeArrayName[0])
   {
     vtkDataArray* array = input->GetPointData()->GetArray(this->SizeArrayName);
@@ -354,35 +355,41 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       return 0;
     }
     const auto& toInput = stages.Prepared.PointToInputPoint;
-    dataSizes.resize(toInput.size());
     vtkIdType unusable = 0;
     for (std::size_t v = 0; v < toInput.size(); ++v)
     {
-      dataSizes[v] = array->GetComponent(toInput[v], 0);
-      unusable += std::isfinite(dataSizes[v]) && dataSizes[v] > 0.0 ? 0 : 1;
+      const double s = array->GetComponent(toInput[v], 0);
+      const bool usable = std::isfinite(s) && s > 0.0;
+      unusable += usable ? 0 : 1;
+      const double* x = host.GetPoint(static_cast<vtkIdType>(v));
+      if (usable && host.VertexFaces.GetRowSize(static_cast<vtkIdType>(v)) > 0)
+      {
+        dataSizes.push_back({ { x[0], x[1], x[2], s } });
+      }
     }
     if (unusable > 0)
     {
-      vtkWarningMacro(<< unusable << " of the " << dataSizes.size() << " values of the size array '"
+      vtkWarningMacro(<< unusable << " of the " << toInput.size() << " values of the size array '"
                       << this->SizeArrayName
                       << "' are not positive numbers; the target size is used there.");
     }
   }
-
-  // Sizes from a background mesh, sampled on the host.
-  vtkRemeshBackgroundSize::Result background;
   vtkDataSet* backgroundMesh = vtkDataSet::GetData(inputVector[2]);
+  const vtkRemeshBackgroundSize::Samples samples =
+    backgroundMesh || !this->SizeSources.empty()
+      ? vtkRemeshBackgroundSize::SamplePoints(host, 0.5 * h)
+      : vtkRemeshBackgroundSize::Samples();
+  vtkIdType backgroundOutside = 0;
   if (backgroundMesh)
   {
-    vtkRemeshBackgroundSize sampler;
-    sampler.Spacing = 0.5 * h;
-    background = sampler.Execute(host, backgroundMesh, this->BackgroundArrayName);
+    const vtkRemeshBackgroundSize::Result background =
+      vtkRemeshBackgroundSize::Execute(samples, backgroundMesh, this->BackgroundArrayName);
     if (!background.Status.Ok)
     {
       vtkErrorMacro("Cannot remesh: " << background.Status.Message << ".");
       return 0;
     }
-    if (background.Samples.empty() && background.Outside > 0)
+    if (background.Points.empty() && background.Outside > 0)
     {
       vtkWarningMacro("The background mesh covers no part of the surface ("
                       << background.Outside << " samples outside it); the target size is used.");
@@ -393,36 +400,16 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
                       << this->BackgroundArrayName
                       << "' are not positive numbers; the target size is used there.");
     }
+    backgroundOutside = background.Outside;
+    dataSizes.insert(dataSizes.end(), background.Points.begin(), background.Points.end());
   }
-
-  // Point sources of size: the host's samples within their radius.
-  if (!this->SizeSources.empty())
+  for (std::size_t s :
+    vtkRemeshBackgroundSize::Sources(samples, this->SizeSources, 0.25 * h, dataSizes))
   {
-    const std::vector<std::array<double, 3>> samples =
-      vtkRemeshBackgroundSize::SamplePoints(host, 0.5 * h);
-    for (std::size_t s = 0; s + 4 < this->SizeSources.size(); s += 5)
-    {
-      const double* source = this->SizeSources.data() + s;
-      const double reach = std::max(source[3], 0.25 * h);
-      vtkIdType touched = 0;
-      for (const auto& x : samples)
-      {
-        const double d2 = (x[0] - source[0]) * (x[0] - source[0]) +
-                          (x[1] - source[1]) * (x[1] - source[1]) +
-                          (x[2] - source[2]) * (x[2] - source[2]);
-        if (d2 <= reach * reach)
-        {
-          background.Samples.push_back({ { x[0], x[1], x[2], source[4] } });
-          ++touched;
-        }
-      }
-      if (touched == 0)
-      {
-        vtkWarningMacro("Size source " << s / 5 << " at (" << source[0] << ", " << source[1] << ", "
-                                       << source[2] << ") with radius " << source[3]
-                                       << " reaches no part of the surface.");
-      }
-    }
+    const double* source = this->SizeSources.data() + 5 * s;
+    vtkWarningMacro("Size source " << s << " at (" << source[0] << ", " << source[1] << ", "
+                                   << source[2] << ") with radius " << source[3]
+                                   << " reaches no part of the surface.");
   }
 
   // Where the geometry asks for less than h: curvature and bent lines that
@@ -431,12 +418,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // and the sizes from the input's data.
   timer->StartTimer();
   vtkRemeshSizeFromGeometry::Counts sizeCounts;
-  if (this->AdaptiveSize || this->ChordError > 0.0 || !dataSizes.empty() ||
-      !background.Samples.empty())
+  if (this->AdaptiveSize || this->ChordError > 0.0 || !dataSizes.empty())
   {
     vtkRemeshSizeFromGeometry geometric;
-    geometric.VertexSizes = dataSizes.empty() ? nullptr : &dataSizes;
-    geometric.PointSizes = background.Samples.empty() ? nullptr : &background.Samples;
+    geometric.PointSizes = dataSizes.empty() ? nullptr : &dataSizes;
     geometric.TurnAngle = this->AdaptiveSize ? this->CurvatureAngle : 0.0;
     geometric.SurfaceChordTolerance = this->ChordError;
     const double adaptiveChord = 0.05; // of h, along lines with AdaptiveSize
@@ -685,7 +670,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "SizeCurvatureSources", static_cast<double>(sizeCounts.CurvatureSources) },
     { "SizeLineSources", static_cast<double>(sizeCounts.LineSources) },
     { "SizeDataSources", static_cast<double>(sizeCounts.DataSources) },
-    { "SizeBackgroundOutside", static_cast<double>(background.Outside) },
+    { "SizeBackgroundOutside", static_cast<double>(backgroundOutside) },
     { "SizeGridNodes", static_cast<double>(sizeCounts.Nodes) },
     { "SizeSmallestRatio", sizeCounts.SmallestRatio },
     { "MinimumAngleAwayFromCorners", quality.MinimumAngleAwayFromCorners },

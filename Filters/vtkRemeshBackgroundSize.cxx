@@ -16,13 +16,13 @@
 #include <string>
 
 //------------------------------------------------------------------------------
-std::vector<std::array<double, 3>> vtkRemeshBackgroundSize::SamplePoints(
+vtkRemeshBackgroundSize::Samples vtkRemeshBackgroundSize::SamplePoints(
   const vtkRemeshHostSurface& host,
   double spacing)
 {
   // The host's vertices, then inner points of a barycentric grid on each
   // face longer than the spacing.
-  std::vector<std::array<double, 3>> samples;
+  Samples samples;
   for (vtkIdType v = 0; v < host.GetNumberOfPoints(); ++v)
   {
     if (host.VertexFaces.GetRowSize(v) > 0)
@@ -68,9 +68,40 @@ std::vector<std::array<double, 3>> vtkRemeshBackgroundSize::SamplePoints(
 }
 
 //------------------------------------------------------------------------------
-vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemeshHostSurface& host,
+std::vector<std::size_t> vtkRemeshBackgroundSize::Sources(const Samples& samples,
+  const std::vector<double>& sources,
+  double minimumReach,
+  Sizes& sizes)
+{
+  std::vector<std::size_t> untouched;
+  for (std::size_t s = 0; s + 4 < sources.size(); s += 5)
+  {
+    const double* source = sources.data() + s;
+    const double reach = std::max(source[3], minimumReach);
+    bool touched = false;
+    for (const auto& x : samples)
+    {
+      const double d2 = (x[0] - source[0]) * (x[0] - source[0]) +
+                        (x[1] - source[1]) * (x[1] - source[1]) +
+                        (x[2] - source[2]) * (x[2] - source[2]);
+      if (d2 <= reach * reach)
+      {
+        sizes.push_back({ { x[0], x[1], x[2], source[4] } });
+        touched = true;
+      }
+    }
+    if (!touched)
+    {
+      untouched.push_back(s / 5);
+    }
+  }
+  return untouched;
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const Samples& samples,
   vtkDataSet* background,
-  const char* arrayName) const
+  const char* arrayName)
 {
   Result result;
   const std::string name = arrayName ? arrayName : "";
@@ -96,14 +127,14 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemesh
         " components; one desired edge length per point is expected" };
     return result;
   }
-  vtkNew<vtkPoints> samples;
-  samples->SetDataTypeToDouble();
-  for (const auto& x : SamplePoints(host, this->Spacing))
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& x : samples)
   {
-    samples->InsertNextPoint(x.data());
+    points->InsertNextPoint(x.data());
   }
   vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(samples);
+  cloud->SetPoints(points);
   vtkNew<vtkProbeFilter> probe;
   probe->SetInputData(cloud);
   probe->SetSourceData(background);
@@ -116,8 +147,8 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemesh
     result.Status = { false, "the background array '" + name + "' could not be probed" };
     return result;
   }
-  result.Samples.reserve(static_cast<std::size_t>(samples->GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < samples->GetNumberOfPoints(); ++p)
+  result.Points.reserve(samples.size());
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
   {
     if (valid && valid->GetComponent(p, 0) == 0.0)
     {
@@ -130,8 +161,8 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const vtkRemesh
       ++result.Unusable;
       continue;
     }
-    const double* x = samples->GetPoint(p);
-    result.Samples.push_back({ { x[0], x[1], x[2], s } });
+    const auto& x = samples[static_cast<std::size_t>(p)];
+    result.Points.push_back({ { x[0], x[1], x[2], s } });
   }
   return result;
 }

@@ -2,16 +2,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkRemeshBackgroundSize
- * @brief desired sizes on the host surface from a background mesh's point array.
+ * @brief desired sizes on the host surface from a background mesh or point sources.
+ *
+ * Both ask at sample points of the host (SamplePoints): its vertices and, on
+ * faces longer than a spacing (h/2 in the remesher), the inner points of a
+ * barycentric grid about that far apart, so that a coarse input's large
+ * faces see the sizes inside them too.
  *
  * A background mesh (any vtkDataSet: a volume mesh of a previous solution,
  * an image of a distance field) carries a one-component point array of
  * desired edge lengths. It is probed (vtkProbeFilter, interpolated inside
- * the background's cells) at the host's vertices and, on faces longer than
- * Spacing, at points of a barycentric grid about Spacing apart, so that a
- * coarse input's large faces see the field inside them too. Points outside
- * the background mesh, and values that are not positive numbers, ask for
- * nothing.
+ * the background's cells) at the samples. Points outside the background
+ * mesh, and values that are not positive numbers, ask for nothing.
+ *
+ * A point source (x, y, z, radius, size) asks for its size at the samples
+ * within its radius (at least a minimum reach).
  */
 #ifndef vtkRemeshBackgroundSize_h
 #define vtkRemeshBackgroundSize_h
@@ -19,8 +24,9 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkRemeshTypes.h"                          // for vtkRemeshStatus
 
-#include <array>  // for std::array
-#include <vector> // for std::vector
+#include <array>   // for std::array
+#include <cstddef> // for std::size_t
+#include <vector>  // for std::vector
 
 class vtkDataSet;
 class vtkRemeshHostSurface;
@@ -28,24 +34,31 @@ class vtkRemeshHostSurface;
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshBackgroundSize
 {
 public:
-  double Spacing = 1.0; ///< largest distance between samples on a face
+  using Samples = std::vector<std::array<double, 3>>;
+  using Sizes = std::vector<std::array<double, 4>>; ///< x, y, z, size
 
   struct Result
   {
     vtkRemeshStatus Status;
-    std::vector<std::array<double, 4>> Samples; ///< x, y, z, size
+    Sizes Points; ///< the samples inside the background, with their size
     vtkIdType Outside = 0;                      ///< samples outside the background mesh
     vtkIdType Unusable = 0;                     ///< samples whose value is not positive
   };
 
-  Result Execute(const vtkRemeshHostSurface& host,
-    vtkDataSet* background,
-    const char* arrayName) const;
+  /// The background's array at the samples.
+  static Result Execute(const Samples& samples, vtkDataSet* background, const char* arrayName);
 
   /// The host's vertices and, on faces longer than `spacing`, the inner
   /// points of a barycentric grid about that far apart.
-  static std::vector<std::array<double, 3>> SamplePoints(const vtkRemeshHostSurface& host,
-    double spacing);
+  static Samples SamplePoints(const vtkRemeshHostSurface& host, double spacing);
+
+  /// Appends to `sizes` the samples within reach of each source (5 numbers
+  /// per source: x, y, z, radius, size; the reach is the radius, at least
+  /// `minimumReach`); returns the indices of the sources that reach none.
+  static std::vector<std::size_t> Sources(const Samples& samples,
+    const std::vector<double>& sources,
+    double minimumReach,
+    Sizes& sizes);
 };
 
 #endif

@@ -272,19 +272,6 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
     }
   }
 
-  if (this->VertexSizes)
-  {
-    const std::vector<double>& sizes = *this->VertexSizes;
-    for (vtkIdType v = 0; v < host.GetNumberOfPoints() && v < static_cast<vtkIdType>(sizes.size());
-         ++v)
-    {
-      const double s = sizes[v];
-      if (std::isfinite(s) && s > 0.0 && host.VertexFaces.GetRowSize(v) > 0)
-      {
-        addSource(Vec(host.GetPoint(v)), s / h, counts.DataSources);
-      }
-    }
-  }
   if (this->PointSizes)
   {
     for (const auto& sample : *this->PointSizes)

@@ -25,7 +25,7 @@
  * - bent lines: a line whose polyline turns by tau over an arc s (measured
  *   over at least h/4 each side) has curvature k = 2 tau / s; its chords may
  *   leave it by at most ChordTolerance h: r = sqrt(8 ChordTolerance / (k h)).
- * - data: with VertexSizes, r = size / h at each host vertex.
+ * - data: with PointSizes, r = size / h at each of those points.
  * Ratios never go below Floor. Features already kept as lines are not
  * curvature: no group is compared across a line edge.
  */
@@ -50,19 +50,16 @@ public:
   double ChordTolerance = 0.05;  ///< of h, how far a line's chord may leave it; 0: none
   double Gradation = 0.3;        ///< size growth per unit distance
   double Floor = 0.1;            ///< smallest ratio
-  /// Optional: a desired size per host vertex (absolute, from the input's
-  /// point data); where below h, a source at the vertex. Values that are not
-  /// positive finite numbers ask for nothing.
-  const std::vector<double>* VertexSizes = nullptr;
-  /// Optional: desired sizes at points on the host (x, y, z, size; from a
-  /// background mesh), each a source where below h.
+  /// Optional: desired sizes (absolute) at points on the host (x, y, z,
+  /// size: the input's point data at its vertices, a background mesh's or
+  /// point sources' at samples), each a source where below h.
   const std::vector<std::array<double, 4>>* PointSizes = nullptr;
 
   struct Counts
   {
     vtkIdType CurvatureSources = 0;
     vtkIdType LineSources = 0;
-    vtkIdType DataSources = 0; ///< host vertices whose VertexSizes is below h
+    vtkIdType DataSources = 0; ///< PointSizes below h
     vtkIdType Nodes = 0; ///< grid nodes below the target size
     double SmallestRatio = 1.0;
   };
