@@ -423,44 +423,30 @@ Messages TakeVTKMessages()
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkDataSet> ReadDataSet(const std::string& path, std::string& error)
 {
-  std::string lower = path;
-  std::transform(lower.begin(),
-    lower.end(),
-    lower.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  auto endsWith = [&](const std::string& tail)
+  const std::string lower = Lower(path);
+  const bool xml = EndsWith(lower, ".vtu") || EndsWith(lower, ".vti") || EndsWith(lower, ".vts") ||
+                   EndsWith(lower, ".vtr");
+  if (!xml && FormatOf(path) != "vtk")
   {
-    return lower.size() >= tail.size() &&
-           lower.compare(lower.size() - tail.size(), tail.size(), tail) == 0;
-  };
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (endsWith(".vtu") || endsWith(".vti") || endsWith(".vts") || endsWith(".vtr"))
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
-    {
-      error = "cannot open '" + path + "': " + std::strerror(errno);
-      return nullptr;
-    }
-    auto xml = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
-    xml->SetFileName(path.c_str());
-    reader = xml;
+    return ReadSurface(path, error);
   }
-  else if (endsWith(".vtk"))
+  if (!std::ifstream(path, std::ios::binary))
   {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
-    {
-      error = "cannot open '" + path + "': " + std::strerror(errno);
-      return nullptr;
-    }
-    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
-    legacy->SetFileName(path.c_str());
-    reader = legacy;
+    error = "cannot open '" + path + "': " + std::strerror(errno);
+    return nullptr;
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (xml)
+  {
+    auto generic = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+    generic->SetFileName(path.c_str());
+    reader = generic;
   }
   else
   {
-    return ReadSurface(path, error);
+    auto legacy = vtkSmartPointer<vtkDataSetReader>::New();
+    legacy->SetFileName(path.c_str());
+    reader = legacy;
   }
   CaptureVTKMessages();
   TakeVTKMessages();
