@@ -79,6 +79,53 @@ long EulerCharacteristic(vtkPolyData* mesh)
          static_cast<long>(mesh->GetNumberOfCells());
 }
 
+// Mean edge length of the triangles whose centroid satisfies `where`; -1
+// where none does.
+double MeanEdgeLength(vtkPolyData* mesh, const std::function<bool(const double*)>& where)
+{
+  double sum = 0.0;
+  int count = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    double x[3][3], centre[3] = { 0.0, 0.0, 0.0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh->GetPoint(ids->GetId(k), x[k]);
+      for (int j = 0; j < 3; ++j)
+      {
+        centre[j] += x[k][j] / 3.0;
+      }
+    }
+    if (!where(centre))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
+    }
+    ++count;
+  }
+  return count > 0 ? sum / count : -1.0;
+}
+
+// The unit square (x in [-0.5, 0.5]) remeshed at 0.15 where the sizes asked
+// for run from 0.03 at x = -0.5 to 0.15 at x = 0.5: the mean edge length in
+// the left and right fifths.
+void ExpectEdgesFollowTheRamp(vtkPolyData* mesh)
+{
+  const double left = MeanEdgeLength(mesh, [](const double* x) { return x[0] < -0.3; });
+  const double right = MeanEdgeLength(mesh, [](const double* x) { return x[0] > 0.3; });
+  ASSERT_GT(left, 0.0) << "no triangle in the left fifth";
+  ASSERT_GT(right, 0.0) << "no triangle in the right fifth";
+  EXPECT_GT(left, 0.025);
+  EXPECT_LT(left, 0.06);
+  EXPECT_GT(right, 0.1);
+  EXPECT_LT(right, 0.16);
+}
+
 // Largest distance of the mesh's points to the input surface (the VTK shapes
 // have float points: the distance is judged against float precision).
 double DistanceToInput(vtkPolyData* mesh, vtkPolyData* input)
@@ -1086,37 +1133,7 @@ TEST(DiscreteSurfaceRemesher, ASizeArrayOnTheInputSetsTheEdgeLengths)
   const auto result = remesh("Size");
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_GT(result.Count("SizeDataSources"), 100.0);
-  // Mean edge length of the triangles in the left and right fifths.
-  double sum[2] = { 0.0, 0.0 };
-  int count[2] = { 0, 0 };
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-  {
-    result.Mesh->GetCellPoints(c, ids);
-    double x[3][3], centre = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      result.Mesh->GetPoint(ids->GetId(k), x[k]);
-      centre += x[k][0] / 3.0;
-    }
-    const int side = centre < -0.3 ? 0 : (centre > 0.3 ? 1 : -1);
-    if (side < 0)
-    {
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      sum[side] += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
-    }
-    ++count[side];
-  }
-  ASSERT_GT(count[0], 0);
-  ASSERT_GT(count[1], 0);
-  const double left = sum[0] / count[0], right = sum[1] / count[1];
-  EXPECT_GT(left, 0.025);
-  EXPECT_LT(left, 0.06);
-  EXPECT_GT(right, 0.1);
-  EXPECT_LT(right, 0.16);
+  ExpectEdgesFollowTheRamp(result.Mesh);
   EXPECT_GT(result.Count("MeanQuality"), 0.95);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
 
@@ -1174,32 +1191,7 @@ TEST(DiscreteSurfaceRemesher, ABackgroundMeshSetsTheEdgeLengths)
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_GT(result.Count("SizeDataSources"), 25.0); // more than the vertices
   EXPECT_EQ(result.Count("SizeBackgroundOutside"), 0.0);
-  double sum[2] = { 0.0, 0.0 };
-  int count[2] = { 0, 0 };
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-  {
-    result.Mesh->GetCellPoints(c, ids);
-    double x[3][3], centre = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      result.Mesh->GetPoint(ids->GetId(k), x[k]);
-      centre += x[k][0] / 3.0;
-    }
-    const int side = centre < -0.3 ? 0 : (centre > 0.3 ? 1 : -1);
-    for (int k = 0; k < 3 && side >= 0; ++k)
-    {
-      sum[side] += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
-    }
-    count[side < 0 ? 0 : side] += side < 0 ? 0 : 1;
-  }
-  ASSERT_GT(count[0], 0);
-  ASSERT_GT(count[1], 0);
-  const double left = sum[0] / count[0], right = sum[1] / count[1];
-  EXPECT_GT(left, 0.025);
-  EXPECT_LT(left, 0.06);
-  EXPECT_GT(right, 0.1);
-  EXPECT_LT(right, 0.16);
+  ExpectEdgesFollowTheRamp(result.Mesh);
   // A background mesh without the array's name, or with a name it does not
   // have, is an error.
   const auto unnamed = remesh(nullptr);
@@ -1231,39 +1223,14 @@ TEST(DiscreteSurfaceRemesher, ASizeSourceRefinesRoundItsCentre)
   const auto result = RemeshTestChecks::Update(remesher);
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_GT(result.Count("SizeDataSources"), 0.0);
-  double near = 0.0, far = 0.0;
-  int nearCount = 0, farCount = 0;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-  {
-    result.Mesh->GetCellPoints(c, ids);
-    double x[3][3], centre[2] = { 0.0, 0.0 }, length = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      result.Mesh->GetPoint(ids->GetId(k), x[k]);
-      centre[0] += x[k][0] / 3.0;
-      centre[1] += x[k][1] / 3.0;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      length += std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / 3.0;
-    }
-    const double r = std::hypot(centre[0], centre[1]);
-    if (r < 0.1)
-    {
-      near += length;
-      ++nearCount;
-    }
-    else if (r > 0.45)
-    {
-      far += length;
-      ++farCount;
-    }
-  }
-  ASSERT_GT(nearCount, 0);
-  ASSERT_GT(farCount, 0);
-  EXPECT_LT(near / nearCount, 0.04);
-  EXPECT_GT(far / farCount, 0.1);
+  const double near =
+    MeanEdgeLength(result.Mesh, [](const double* x) { return std::hypot(x[0], x[1]) < 0.1; });
+  const double far =
+    MeanEdgeLength(result.Mesh, [](const double* x) { return std::hypot(x[0], x[1]) > 0.45; });
+  ASSERT_GT(near, 0.0);
+  ASSERT_GT(far, 0.0);
+  EXPECT_LT(near, 0.04);
+  EXPECT_GT(far, 0.1);
   // Invalid sources are refused with an error, and the filter keeps the valid one.
   vtkNew<RemeshTestChecks::MessageCounter> messages;
   messages->Watch(remesher);

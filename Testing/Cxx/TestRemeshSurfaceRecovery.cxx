@@ -100,6 +100,27 @@ vtkIdType AddInterior(vtkRemeshMeshPoints& points,
   const vtkRemeshHostPoint on = locator.Project(query, -1);
   return points.Add(on.X, on.Face, on.Bary, vtkRemeshPointKind::Interior, locator.GetPatch());
 }
+
+// The largest move, from `none` to `moved` (same points), of the points of
+// the rounded slab's cap outlines on its straight sides (y = +-1, |x| < 4,
+// z = 0 or 1), and how many there are.
+double StraightSideMove(vtkPolyData* none, vtkPolyData* moved, vtkIdType& count)
+{
+  double largest = 0.0;
+  count = 0;
+  for (vtkIdType p = 0; p < moved->GetNumberOfPoints(); ++p)
+  {
+    const double* y = none->GetPoint(p);
+    const double* x = moved->GetPoint(p);
+    const bool rim = std::abs(y[2]) < 1e-9 || std::abs(y[2] - 1.0) < 1e-9;
+    if (rim && std::abs(y[0]) < 4.0 && std::abs(std::abs(y[1]) - 1.0) < 1e-9)
+    {
+      ++count;
+      largest = std::max(largest, std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]));
+    }
+  }
+  return largest;
+}
 }
 
 TEST(RemeshSurfaceRecovery, CoarseSphereComesCloserToTheTrueSphere)
@@ -637,19 +658,15 @@ TEST(RemeshSurfaceRecovery, StraightRidgeBetweenArcsStaysStraight)
     const auto result = Remesh(slab, 0.25, mode);
     ASSERT_EQ(result.Errors, 0) << result.Message;
     ASSERT_EQ(none.Mesh->GetNumberOfPoints(), result.Mesh->GetNumberOfPoints());
-    double straight = 0.0, arc = 0.0, arcNone = 0.0;
     vtkIdType onSides = 0, onArcs = 0;
+    const double straight = StraightSideMove(none.Mesh, result.Mesh, onSides);
+    double arc = 0.0, arcNone = 0.0;
     for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
     {
       const double* y = none.Mesh->GetPoint(p);
       const double* x = result.Mesh->GetPoint(p);
       const bool rim = std::abs(y[2]) < 1e-9 || std::abs(y[2] - 1.0) < 1e-9;
-      if (rim && std::abs(y[0]) < 4.0 && std::abs(std::abs(y[1]) - 1.0) < 1e-9)
-      {
-        ++onSides;
-        straight = std::max(straight, std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]));
-      }
-      else if (rim && std::abs(y[0]) > 4.3)
+      if (rim && std::abs(y[0]) > 4.3)
       {
         // On an arc's ridge (on its chords: within their sagitta, 0.0086,
         // of the circle): the distance to its circle, before and after.
@@ -701,19 +718,8 @@ TEST(RemeshSurfaceRecovery, LineOfOneEdgeBetweenCornersStaysStraight)
     ASSERT_EQ(result.Errors, 0) << result.Message;
     ASSERT_EQ(none.Mesh->GetNumberOfPoints(), result.Mesh->GetNumberOfPoints());
     EXPECT_GT(result.Count("RecoveryMovedPoints"), 0.0) << "mode " << mode;
-    double straight = 0.0;
     vtkIdType onSides = 0;
-    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
-    {
-      const double* y = none.Mesh->GetPoint(p);
-      const double* x = result.Mesh->GetPoint(p);
-      const bool rim = std::abs(y[2]) < 1e-9 || std::abs(y[2] - 1.0) < 1e-9;
-      if (rim && std::abs(y[0]) < 4.0 && std::abs(std::abs(y[1]) - 1.0) < 1e-9)
-      {
-        ++onSides;
-        straight = std::max(straight, std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]));
-      }
-    }
+    const double straight = StraightSideMove(none.Mesh, result.Mesh, onSides);
     EXPECT_GT(onSides, 60) << "mode " << mode;
     EXPECT_LT(straight, 1e-9) << "mode " << mode;
   }

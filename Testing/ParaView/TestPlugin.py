@@ -59,19 +59,22 @@ def main(plugin, bracket):
     check(chord == 0.05 and mesh.GetNumberOfCells() > coarse,
           "sphere remeshed with Chord Error 0.05: %d cells against %d" % (mesh.GetNumberOfCells(), coarse))
 
+    def check_refined(proxy, at_least, what):
+        """The proxy's mesh has more than `at_least` cells and sources in its sizes."""
+        proxy.UpdatePipeline()
+        mesh = servermanager.Fetch(proxy)
+        sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
+        check(sources > 0 and mesh.GetNumberOfCells() > at_least,
+              "sphere remeshed with %s: %d cells against %d, %d sources"
+              % (what, mesh.GetNumberOfCells(), coarse, sources))
+
     # Size Array reaches the filter: a point array asking for 0.05-0.15
     # (below the target 0.3) refines the sphere where it asks.
-    remesher.ChordError = 0.0
     sized = Calculator(Input=sphere, ResultArrayName="Size", Function="0.1+0.1*coordsX")
     by_data = remesher_type(Input=sized, TargetEdgeLength=0.3)
     check(by_data.SizeArray == "", "remesher defaults: Size Array empty")
     by_data.SizeArray = "Size"
-    by_data.UpdatePipeline()
-    mesh = servermanager.Fetch(by_data)
-    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
-    check(sources > 0 and mesh.GetNumberOfCells() > 2 * coarse,
-          "sphere remeshed with Size Array: %d cells against %d, %d sources"
-          % (mesh.GetNumberOfCells(), coarse, sources))
+    check_refined(by_data, 2 * coarse, "Size Array")
 
     # Background Mesh reaches the filter: the same sizes from an image
     # round the sphere (its Size point array).
@@ -80,23 +83,13 @@ def main(plugin, bracket):
     by_background = remesher_type(Input=sphere, TargetEdgeLength=0.3, BackgroundMesh=image)
     check(by_background.BackgroundArray == "", "remesher defaults: Background Array empty")
     by_background.BackgroundArray = "Size"
-    by_background.UpdatePipeline()
-    mesh = servermanager.Fetch(by_background)
-    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
-    check(sources > 0 and mesh.GetNumberOfCells() > 2 * coarse,
-          "sphere remeshed with a Background Mesh: %d cells against %d, %d sources"
-          % (mesh.GetNumberOfCells(), coarse, sources))
+    check_refined(by_background, 2 * coarse, "a Background Mesh")
 
     # Size Sources reach the filter: 0.05 within 0.2 of a point on the sphere.
     by_source = remesher_type(Input=sphere, TargetEdgeLength=0.3)
     check(len(by_source.SizeSources) == 0, "remesher defaults: no Size Sources")
     by_source.SizeSources = [0.5, 0.0, 0.0, 0.2, 0.05]
-    by_source.UpdatePipeline()
-    mesh = servermanager.Fetch(by_source)
-    sources = mesh.GetFieldData().GetArray("SizeDataSources").GetValue(0)
-    check(sources > 0 and mesh.GetNumberOfCells() > coarse,
-          "sphere remeshed with a Size Source: %d cells against %d, %d samples"
-          % (mesh.GetNumberOfCells(), coarse, sources))
+    check_refined(by_source, coarse, "a Size Source")
 
     reader = OpenDataFile(bracket)
     features = features_type(Input=reader)
