@@ -492,6 +492,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   timer->StartTimer();
   vtkRemeshImprovement improvement;
   improvement.Iterations = this->SmoothingIterations;
+  improvement.Host = &host;
   vtkRemeshImprovement::Counts improved =
     improvement.Execute(patchLocators, linePoints, trianglePatch, points, triangles);
   // Line points slide along their lines where needles sit between two lines,
@@ -509,6 +510,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   {
     vtkRemeshImprovement again;
     again.Iterations = 1;
+    again.Host = &host;
     again.Active = &nearMoved;
     const vtkRemeshImprovement::Counts more =
       again.Execute(patchLocators, linePoints, trianglePatch, points, triangles);

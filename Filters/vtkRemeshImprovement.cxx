@@ -4,6 +4,7 @@
 
 #include "vtkMath.h"
 #include "vtkRemeshHostLocator.h"
+#include "vtkRemeshHostSurface.h"
 #include "vtkRemeshVector.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -149,6 +150,8 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
   int passes) const
 {
   const double cosDihedral = std::cos(vtkMath::RadiansFromDegrees(this->MaximumDihedral));
+  const double sliverSine = std::sin(vtkMath::RadiansFromDegrees(this->SliverAngle));
+  const double cosHost = std::cos(vtkMath::RadiansFromDegrees(30.0));
   const vtkIdType halves = static_cast<vtkIdType>(triangles.size());
   auto& opposite = adjacency.Opposite;
   auto& edges = adjacency.Edges;
@@ -218,19 +221,43 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
         continue; // no gain
       }
       double n1[3], n2[3], m1[3], m2[3];
-      Normal(xp, xq, xr, n1);
-      Normal(xq, xp, xs, n2);
-      if (vtkMath::Dot(n1, n2) < cosDihedral)
-      {
-        continue; // a bend: swapping would cut through the surface
-      }
       Normal(xr, xp, xs, m1);
       Normal(xs, xq, xr, m2);
-      const double up[3] = { n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2] };
-      if (vtkMath::Dot(m1, m2) < cosDihedral || vtkMath::Dot(m1, up) <= 0.0 ||
-          vtkMath::Dot(m2, up) <= 0.0)
+      if (this->Host && before < sliverSine)
       {
-        continue;
+        // A sliver's own normal says little (its height is of the order of
+        // its points' noise): the pair is judged against the host normals
+        // under its four points instead.
+        double up[3] = { 0, 0, 0 };
+        for (vtkIdType v : { p, q, r, s })
+        {
+          const double* n = this->Host->GetFaceNormal(points.HostFace[v]);
+          for (int c = 0; c < 3; ++c)
+          {
+            up[c] += n[c];
+          }
+        }
+        vtkMath::Normalize(up);
+        if (vtkMath::Dot(m1, m2) < cosDihedral || vtkMath::Dot(m1, up) < cosHost ||
+            vtkMath::Dot(m2, up) < cosHost)
+        {
+          continue;
+        }
+      }
+      else
+      {
+        Normal(xp, xq, xr, n1);
+        Normal(xq, xp, xs, n2);
+        if (vtkMath::Dot(n1, n2) < cosDihedral)
+        {
+          continue; // a bend: swapping would cut through the surface
+        }
+        const double up[3] = { n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2] };
+        if (vtkMath::Dot(m1, m2) < cosDihedral || vtkMath::Dot(m1, up) <= 0.0 ||
+            vtkMath::Dot(m2, up) <= 0.0)
+        {
+          continue;
+        }
       }
       if (edges.Contains(EdgeKey(r, s)))
       {

@@ -10,7 +10,9 @@
  *   is swapped when that raises the smaller of the two triangles' smallest
  *   angles (max-min angle, the Delaunay criterion on a flat patch), and only
  *   between nearly coplanar triangles (dihedral below MaximumDihedral, so the
- *   swap does not cut through the surface) whose new normals agree;
+ *   swap does not cut through the surface) whose new normals agree; where
+ *   one of the two is a sliver, whose own normal is noise at its scale,
+ *   against the host normals under the four points instead (Host);
  * - smoothing: each interior point moves towards the centre of its
  *   neighbours, is projected back onto its own patch of the host (so it stays
  *   on the input surface and keeps a host face and barycentric coordinates
@@ -29,6 +31,7 @@
 #include <vector>  // for std::vector
 
 class vtkRemeshHostLocator;
+class vtkRemeshHostSurface;
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshImprovement
 {
@@ -48,6 +51,12 @@ public:
   const std::vector<char>* Active = nullptr;
   /// Swaps only between triangles whose normals differ by less (degrees).
   double MaximumDihedral = 20.0;
+  /// With a host: a pair of triangles of which one has an angle below
+  /// SliverAngle (degrees) is swapped when the two new triangles agree with
+  /// each other and lie within 30 degrees of the host normals under the four
+  /// points, whatever the sliver's own normal (noise at its scale).
+  const vtkRemeshHostSurface* Host = nullptr;
+  double SliverAngle = 15.0;
 
   /// `locators[p]` projects onto patch p; `trianglePatch` has one patch per
   /// triangle (swaps stay inside a patch). Moves points, swaps triangles in

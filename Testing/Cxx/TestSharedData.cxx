@@ -501,3 +501,20 @@ TEST(SharedData, SwapsAfterTheLineSlidesOpenTheCapsTheyLeave)
   EXPECT_LT(result.Count("MaximumAngle"), 130.0);
   EXPECT_GT(result.Count("ImprovementLineMoves"), 0.0);
 }
+
+TEST(SharedData, ASliverIsSwappedAgainstTheHostNormals)
+{
+  // The bunny at d/50 kept a cap of 133.1 degrees (measured before) next to
+  // a sliver whose swap the dihedral test refused: a sliver's own normal is
+  // noise at its scale. Judged against the host normals under its four
+  // points, the pair is swapped, and the largest angle is 122.5 degrees.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/stanford_bunny_vtk.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher*) {});
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_LT(result.Count("MaximumAngle"), 130.0);
+}
