@@ -23,6 +23,7 @@ set(private_classes
   vtkRemeshPatchMeshing
   vtkRemeshPatchRecovery
   vtkRemeshSelfIntersection
+  vtkRemeshShortLines
   vtkRemeshSizeFromGeometry
   vtkRemeshSizingField
   vtkRemeshSurfaceOutput

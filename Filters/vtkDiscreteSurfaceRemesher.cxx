@@ -29,6 +29,7 @@
 #include "vtkRemeshLocalRemesher.h"
 #include "vtkRemeshMoveGuard.h"
 #include "vtkRemeshPatchMeshing.h"
+#include "vtkRemeshShortLines.h"
 #include "vtkRemeshSizeFromGeometry.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshSurfaceOutput.h"
@@ -437,8 +438,15 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // 2. Lines first: their points are shared by the patches on both sides.
   timer->StartTimer();
   vtkRemeshMeshPoints points;
-  const vtkRemeshLinePoints linePoints =
+  vtkRemeshLinePoints linePoints =
     vtkRemeshLineDiscretization().Execute(host, stages.Features, patches, size, points);
+  // Lines far shorter than the mesh: their two corners become one point.
+  const vtkRemeshLinePoints discretised = linePoints;
+  const vtkIdType linePointCount = points.GetNumberOfPoints();
+  vtkRemeshShortLines shortLines;
+  shortLines.Length = this->ShortLineLength * h;
+  vtkRemeshShortLines::Result collapsed =
+    shortLines.Execute(host, stages.Features, patches, points, linePoints);
   timer->StopTimer();
   const double lineSeconds = timer->GetElapsedTime();
 
@@ -458,21 +466,42 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   }
   vtkRemeshPatchMeshing meshing;
   meshing.MinimumAngle = this->MinimumAngle;
-  const vtkRemeshPatchMeshing::Result meshed = meshing.Execute(host,
-    stages.Features,
-    patches,
-    linePoints,
-    size,
-    patchLocators,
-    points,
-    triangles,
-    trianglePatch,
-    [this](double fraction) { return this->ReportProgress(0.15 + 0.7 * fraction); },
-    [this, &patchLocators](vtkIdType patch, const std::string& warning)
+  vtkRemeshPatchMeshing::Result meshed;
+  vtkIdType shortLineRetries = 0;
+  for (;;)
+  {
+    meshed = meshing.Execute(
+      host,
+      stages.Features,
+      patches,
+      linePoints,
+      size,
+      patchLocators,
+      points,
+      triangles,
+      trianglePatch,
+      [this](double fraction) { return this->ReportProgress(0.15 + 0.7 * fraction); },
+      [this, &patchLocators](vtkIdType patch, const std::string& warning)
+      {
+        vtkWarningMacro("Patch " << patch << " (" << patchLocators[patch]->GetFaces().size()
+                                 << " host faces): " << warning << ".");
+      });
+    // A patch that a merged corner left unmeshable: everything again, with
+    // the short lines round that patch kept.
+    if (meshed.Status.Ok || meshed.Aborted || meshed.FailedPatch < 0 ||
+        !collapsed.Patches[meshed.FailedPatch])
     {
-      vtkWarningMacro("Patch " << patch << " (" << patchLocators[patch]->GetFaces().size()
-                               << " host faces): " << warning << ".");
-    });
+      break;
+    }
+    shortLines.Keep.resize(static_cast<std::size_t>(patches.NumberOfPatches), 0);
+    shortLines.Keep[meshed.FailedPatch] = 1;
+    linePoints = discretised;
+    points.Truncate(linePointCount);
+    triangles.clear();
+    trianglePatch.clear();
+    collapsed = shortLines.Execute(host, stages.Features, patches, points, linePoints);
+    ++shortLineRetries;
+  }
   if (meshed.Aborted)
   {
     return 1;
@@ -691,6 +720,8 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "PrunedDanglingLines", static_cast<double>(pruned) },
     { "DroppedDanglingLines", static_cast<double>(frontCounts.DroppedDanglingLines) },
     { "LineSplitChords", static_cast<double>(linePoints.SplitChords) },
+    { "CollapsedShortLines", static_cast<double>(collapsed.Collapsed) },
+    { "ShortLineRetries", static_cast<double>(shortLineRetries) },
     { "DroppedInnerLines", static_cast<double>(frontCounts.DroppedInnerLines) },
     { "IntersectingPatchMeshes", static_cast<double>(frontCounts.Intersecting) },
     { "SuppressedRidgeEdges", static_cast<double>(suppressedRidges) },
@@ -761,6 +792,7 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "DanglingLineLength: " << this->DanglingLineLength << "\n";
+  os << indent << "ShortLineLength: " << this->ShortLineLength << "\n";
   os << indent << "SmallPatchArea: " << this->SmallPatchArea << "\n";
   os << indent << "NarrowStripWidth: " << this->NarrowStripWidth << "\n";
   os << indent << "AdaptiveSize: " << (this->AdaptiveSize ? "On" : "Off") << "\n";

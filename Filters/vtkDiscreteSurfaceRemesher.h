@@ -179,6 +179,20 @@ public:
 
   ///@{
   /**
+   * Lines between two corners shorter than this fraction of the target edge
+   * length (where a CAD sliver face meets two others, where two ridges almost
+   * meet at one point) give up their one segment: their two corners become one
+   * point of the new mesh, so that no needle sits on the segment. Every input
+   * point of such a line stays within this distance of the merged corner. A
+   * collapse that would change a patch's boundary loops is refused. 0 keeps
+   * every line. Range [0, 0.5]. Default 0.2.
+   */
+  vtkSetClampMacro(ShortLineLength, double, 0.0, 0.5);
+  vtkGetMacro(ShortLineLength, double);
+  ///@}
+
+  ///@{
+  /**
    * Patches (regions bounded by ridges) whose area is below this many
    * squared target edge lengths, and whose bounding box diagonal is below
    * twice the square root of that area (so a long narrow strip such as a
@@ -403,6 +417,7 @@ private:
   double MinimumAngle = 30.0;
   int SmoothingIterations = 2;
   double DanglingLineLength = 2.0;
+  double ShortLineLength = 0.2;
   double SmallPatchArea = 0.25;
   double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;

@@ -568,7 +568,10 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
         at.Bary[k] = 1.0;
         std::copy(host.GetPoint(vertex), host.GetPoint(vertex) + 3, at.X);
         it = local.emplace(vertex, mesh.AddVertex(at)).first;
-        if (linePoints.CornerPoint[vertex] >= 0)
+        // (A corner merged into another by a short line's collapse goes into
+        // that one along the line, as other host vertices on lines do.)
+        const vtkIdType corner = linePoints.CornerPoint[vertex];
+        if (corner >= 0 && points.Owner[corner] == vertex)
         {
           // A corner (also one on no line of this patch) stays where it is.
           mesh.V[it->second].Global = linePoints.CornerPoint[vertex];
@@ -612,8 +615,14 @@ vtkRemeshStatus vtkRemeshLocalRemesher::Execute(vtkRemeshHostLocator& locator,
           mesh.Constrained.insert(EdgeKey(at(i), at(i + 1)));
         }
       }
-      mesh.V[at(0)].Global = ids.front();
-      mesh.V[at(n - 1)].Global = ids.back();
+      for (const std::size_t end : { std::size_t{ 0 }, n - 1 })
+      {
+        const vtkIdType id = end == 0 ? ids.front() : ids.back();
+        if (points.Owner[id] == line.Vertices[end])
+        {
+          mesh.V[at(end)].Global = id;
+        }
+      }
       std::size_t segment = 0;
       int from = at(0);
       for (std::size_t k = 1; k + 1 < ids.size(); ++k)

@@ -737,6 +737,7 @@ struct PatchMeshing
         }
         if (!mesh.Result.Ok)
         {
+          this->Out.FailedPatch = patch;
           return { false,
             "patch " + std::to_string(patch) + " (" +
               std::to_string(locators[patch]->GetFaces().size()) +

@@ -49,7 +49,8 @@ public:
     /// Not Ok: "patch P (N host faces): why" of the first patch in order
     /// that could not be meshed (the points and triangles are then partial).
     vtkRemeshStatus Status;
-    bool Aborted = false; ///< `progress` asked to stop
+    vtkIdType FailedPatch = -1; ///< that patch, when not Ok
+    bool Aborted = false;       ///< `progress` asked to stop
     vtkRemeshAdvancingFront::Counts Front;
     vtkRemeshLocalRemesher::Counts Local;
     vtkIdType Retries = 0; ///< attempts of the front beyond the first

@@ -377,6 +377,20 @@
         features. Lines that separate patches are always kept. 0 keeps every
         line. Range [0, 100]; default 2.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetShortLineLength"
+                            name="ShortLineLength"
+                            label="Short Line Length"
+                            number_of_elements="1"
+                            default_values="0.2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="0.5" />
+        <Documentation>Lines between two corners shorter than this fraction
+        of the target edge length (where a sliver face meets two others)
+        give up their one segment: their two corners become one point, so no
+        needle sits on it. A merge that would change a patch's boundary
+        loops is refused. 0 keeps every line. Range [0, 0.5]; default
+        0.2.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty command="SetRecoveryMode"
                          name="RecoveryMode"
                          label="Surface Recovery"

@@ -78,6 +78,7 @@ Remeshing (without --features-only):
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
   --size-gradation G         size growth per unit distance where the size drops (default 0.3)
   --dangling-line-length L   drop dangling ridges shorter than L h (default 2; 0: keep)
+  --short-line-length L      merge the corners of lines shorter than L h (default 0.2; 0: keep)
   --recovery MODE            none | closest-point | quadratic | cubic: move the new
                              points off the input's facets (default none)
   --no-fidelity              skip the sampled distance between output and input
@@ -121,6 +122,7 @@ struct Options
   double CurvatureAngle = 20.0;
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
+  double ShortLineLength = 0.2;
   std::string Report;
   bool Quiet = false;
 };
@@ -317,6 +319,10 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--dangling-line-length")
     {
       options.DanglingLineLength = ParseNumber(arg, value(), 0.0, 100.0);
+    }
+    else if (arg == "--short-line-length")
+    {
+      options.ShortLineLength = ParseNumber(arg, value(), 0.0, 0.5);
     }
     else if (arg == "--no-fidelity")
     {
@@ -570,6 +576,7 @@ int main(int argc, char* argv[])
     remesher->SetCurvatureAngle(options.CurvatureAngle);
     remesher->SetSizeGradation(options.SizeGradation);
     remesher->SetDanglingLineLength(options.DanglingLineLength);
+    remesher->SetShortLineLength(options.ShortLineLength);
     const std::pair<const char*, int> recoveryModes[] = {
       { "none", vtkDiscreteSurfaceRemesher::RECOVERY_NONE },
       { "closest-point", vtkDiscreteSurfaceRemesher::RECOVERY_CLOSEST_POINT },
@@ -735,6 +742,8 @@ int main(int argc, char* argv[])
       report.Set("features", "pruned_dangling_lines", count("PrunedDanglingLines"));
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "split_line_chords", count("LineSplitChords"));
+      report.Set("mesh", "collapsed_short_lines", count("CollapsedShortLines"));
+      report.Set("mesh", "short_line_retries", count("ShortLineRetries"));
       report.Set("mesh", "dropped_inner_lines", count("DroppedInnerLines"));
       report.Set("mesh", "intersecting_patch_meshes", count("IntersectingPatchMeshes"));
       report.Set("mesh", "improvement_swaps", count("ImprovementSwaps"));

@@ -426,6 +426,55 @@ vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion()
   return square;
 }
 
+vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip)
+{
+  std::vector<double> xs, ys;
+  for (int i = 0; i <= 10; ++i)
+  {
+    xs.push_back(0.1 * i);
+    ys.push_back(0.1 * i);
+    if (i == 5)
+    {
+      xs.push_back(0.5 + step);
+    }
+  }
+  std::vector<double> coordinates;
+  for (double y : ys)
+  {
+    for (double x : xs)
+    {
+      coordinates.insert(coordinates.end(), { x, y, 0.0 });
+    }
+  }
+  const vtkIdType nx = static_cast<vtkIdType>(xs.size());
+  std::vector<std::vector<vtkIdType>> faces;
+  std::vector<int> regions;
+  for (std::size_t j = 0; j + 1 < ys.size(); ++j)
+  {
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    {
+      const vtkIdType a = static_cast<vtkIdType>(j) * nx + static_cast<vtkIdType>(i);
+      faces.push_back({ a, a + 1, a + nx + 1 });
+      faces.push_back({ a, a + nx + 1, a + nx });
+      const double cx = 0.5 * (xs[i] + xs[i + 1]);
+      const bool below = 0.5 * (ys[j] + ys[j + 1]) < 0.5;
+      const bool column = cx > 0.5 && cx < 0.5 + step;
+      const int region = strip ? (column && below ? 1 : 0)
+                               : (cx < 0.5 ? 0 : (column ? (below ? 1 : 0) : (below ? 1 : 2)));
+      regions.insert(regions.end(), { region, region });
+    }
+  }
+  auto square = Make(coordinates, faces);
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (int value : regions)
+  {
+    region->InsertNextValue(value);
+  }
+  square->GetCellData()->AddArray(region);
+  return square;
+}
+
 vtkSmartPointer<vtkPolyData> DiscWithNarrowArc(double gap)
 {
   std::vector<double> radii;

@@ -104,6 +104,15 @@ vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double
 /// (33 degrees, no corner), as a CAD tessellation's sliver face between
 /// ridges.
 vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion();
+/// Flat unit square in z = 0, a grid of 0.1 with one more column of width
+/// `step` after x = 0.5 (sliver faces), and an integer cell array "Region".
+/// With `strip` false: 0 left of x = 0.5 below y = 0.5 and left of x = 0.5 +
+/// step above, 1 right of that below y = 0.5, 2 right of it above. The region
+/// lines meet y = 0.5 at (0.5, 0.5) and (0.5 + step, 0.5): a line of length
+/// `step` between two corners, as where a CAD sliver face meets two others.
+/// With `strip` true: 1 on the sliver column below y = 0.5, 0 elsewhere: a
+/// strip `step` wide whose end is a line of that length.
+vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip);
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

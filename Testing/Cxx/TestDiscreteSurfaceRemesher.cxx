@@ -626,6 +626,75 @@ TEST(DiscreteSurfaceRemesher, AShortLineBetweenTwoCornersGetsItsOwnTriangle)
   }
 }
 
+TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoint)
+{
+  // Three regions whose lines meet y = 0.5 at two corners 0.003 apart, a
+  // thirtieth of h = 0.1: the short line's one segment made needles on both
+  // of its patches. Its corners merge (the junction stays), the regions and
+  // the conforming boundary stay, and no triangle is a needle.
+  auto square = RemeshTestShapes::SquareWithRegionStep(0.003, false);
+  for (double length : { 0.0, 0.2 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(square);
+    remesher->SetRegionArrayName("Region");
+    remesher->SetTargetEdgeLength(0.1);
+    remesher->SetShortLineLength(length);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+    EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+    std::set<double> regions;
+    auto* region = result.Mesh->GetCellData()->GetArray("Region");
+    ASSERT_NE(region, nullptr);
+    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+    {
+      regions.insert(region->GetTuple1(c));
+    }
+    EXPECT_EQ(regions.size(), 3u);
+    if (length == 0.0)
+    {
+      EXPECT_EQ(result.Count("CollapsedShortLines"), 0.0);
+      EXPECT_LT(result.Count("MinimumAngle"), 10.0);
+      continue;
+    }
+    EXPECT_EQ(result.Count("CollapsedShortLines"), 1.0);
+    EXPECT_GT(result.Count("MinimumAngle"), 25.0);
+    EXPECT_LT(result.Count("MaximumAngle"), 130.0);
+    // The merged corner is one of the two, and no output point is near the other.
+    double nearest[2] = { 1.0, 1.0 };
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const double* x = result.Mesh->GetPoint(p);
+      for (int k = 0; k < 2; ++k)
+      {
+        nearest[k] = std::min(nearest[k], std::hypot(x[0] - (0.5 + 0.003 * k), x[1] - 0.5));
+      }
+    }
+    EXPECT_LT(std::min(nearest[0], nearest[1]), 1e-6);
+    EXPECT_GT(std::max(nearest[0], nearest[1]), 0.002);
+  }
+}
+
+TEST(DiscreteSurfaceRemesher, AShortLineAtTheEndOfAStripAsNarrowStays)
+{
+  // A strip 0.003 wide ends in a line of that length: merging its corners
+  // would close the strip's two lines onto each other at 0 degrees (a patch
+  // of no area, which the front fills with flat triangles). The line stays.
+  auto square = RemeshTestShapes::SquareWithRegionStep(0.003, true);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(square);
+  remesher->SetRegionArrayName("Region");
+  remesher->SetTargetEdgeLength(0.1);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("CollapsedShortLines"), 0.0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+}
+
 TEST(DiscreteSurfaceRemesher, AChamferFarNarrowerThanTheMeshBecomesOneSharpEdge)
 {
   // The chamfer's two 45 degree ridges run 0.028 apart, a seventeenth of

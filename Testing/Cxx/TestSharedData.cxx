@@ -502,6 +502,47 @@ TEST(SharedData, SwapsAfterTheLineSlidesOpenTheCapsTheyLeave)
   EXPECT_GT(result.Count("ImprovementLineMoves"), 0.0);
 }
 
+TEST(SharedData, CornersOfShortLinesMergeOnAScan)
+{
+  // The owl scan at d/50 has dozens of lines shorter than a fifth of h
+  // between two corners (ridges of the scan that almost meet): each made
+  // needles on both of its patches (measured without: mean quality 0.973,
+  // 1.0% of triangles below q 0.5, 94.5% of edges in the band). With their
+  // corners merged: 0.980, 0.4% and 96.6%.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/owl_photogrammetry_vtk.vtp", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher*) {});
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("CollapsedShortLines"), 10.0);
+  EXPECT_GT(result.Count("MeanQuality"), 0.978);
+  EXPECT_LT(result.Count("LowQualityFraction"), 0.006);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.955);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+TEST(SharedData, APatchThatAMergedCornerLeavesUnmeshableIsMeshedWithItsLines)
+{
+  // The truck at d/50 with ShortLineLength 0.5 (its largest): a patch whose
+  // corners merged could then be meshed neither by the front nor from its
+  // host faces ("Cannot remesh patch ...", measured without the retry).
+  // Everything is meshed again with the lines round that patch kept.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("defects/truck_libigl.obj", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetShortLineLength(0.5); });
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GE(result.Count("ShortLineRetries"), 1.0);
+  EXPECT_GT(result.Count("CollapsedShortLines"), 0.0);
+}
+
 TEST(SharedData, ASliverIsSwappedAgainstTheHostNormals)
 {
   // The bunny at d/50 kept a cap of 133.1 degrees (measured before) next to

@@ -1,0 +1,312 @@
+// SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRemeshShortLines.h"
+
+#include "vtkRemeshEdgeSet.h"
+#include "vtkRemeshHostSurface.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <utility>
+
+namespace
+{
+constexpr auto EdgeKey = &vtkRemeshEdgeSet::UndirectedKey;
+
+double PathLength(const vtkRemeshHostSurface& host, const vtkRemeshLine& line)
+{
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
+  {
+    const double* a = host.GetPoint(line.Vertices[i]);
+    const double* b = host.GetPoint(line.Vertices[i + 1]);
+    length += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                        (b[2] - a[2]) * (b[2] - a[2]));
+  }
+  return length;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurface& host,
+  const vtkRemeshFeatures& features,
+  const vtkRemeshPatches& patches,
+  const vtkRemeshMeshPoints& points,
+  vtkRemeshLinePoints& lines) const
+{
+  const std::size_t numberOfLines = lines.Points.size();
+  Result result;
+  result.Lines.assign(numberOfLines, 0);
+  result.Patches.assign(patches.Loops.size(), 0);
+  if (!(this->Length > 0.0) || numberOfLines != features.Lines.size())
+  {
+    return result;
+  }
+  // The patches whose loops use each line, and the lines in use at each
+  // corner (pruned lines are in no loop).
+  std::vector<std::vector<vtkIdType>> linePatches(numberOfLines);
+  for (vtkIdType patch = 0; patch < static_cast<vtkIdType>(patches.Loops.size()); ++patch)
+  {
+    for (const auto& loop : patches.Loops[patch])
+    {
+      for (const auto& use : loop)
+      {
+        auto& of = linePatches[use.Line];
+        if (std::find(of.begin(), of.end(), patch) == of.end())
+        {
+          of.push_back(patch);
+        }
+      }
+    }
+  }
+  std::map<vtkIdType, std::vector<vtkIdType>> linesAt;
+  vtkRemeshEdgeSet segments;
+  for (std::size_t l = 0; l < numberOfLines; ++l)
+  {
+    const auto& ids = lines.Points[l];
+    if (linePatches[l].empty() || ids.size() < 2)
+    {
+      continue;
+    }
+    linesAt[features.Lines[l].Vertices.front()].push_back(static_cast<vtkIdType>(l));
+    linesAt[features.Lines[l].Vertices.back()].push_back(static_cast<vtkIdType>(l));
+    for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+    {
+      segments.Insert(EdgeKey(ids[i], ids[i + 1]));
+    }
+  }
+
+  // Candidates, shortest first.
+  std::vector<std::pair<double, vtkIdType>> candidates;
+  for (std::size_t l = 0; l < numberOfLines; ++l)
+  {
+    const vtkRemeshLine& line = features.Lines[l];
+    if (line.Closed || line.Internal || linePatches[l].empty() || lines.Points[l].size() != 2 ||
+        line.Vertices.front() == line.Vertices.back())
+    {
+      continue;
+    }
+    const double length = PathLength(host, line);
+    if (length < this->Length)
+    {
+      candidates.emplace_back(length, static_cast<vtkIdType>(l));
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+
+  // The sides of a patch's loops with point `from` read as `to`, less the
+  // line `skip`, loop by loop.
+  auto sidesOf = [&](vtkIdType patch, vtkIdType from, vtkIdType to, vtkIdType skip)
+  {
+    std::vector<std::vector<std::array<vtkIdType, 2>>> loops;
+    for (const auto& loop : patches.Loops[patch])
+    {
+      loops.emplace_back();
+      for (const auto& use : loop)
+      {
+        if (use.Line == skip)
+        {
+          continue;
+        }
+        const auto& ids = lines.Points[use.Line];
+        for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+        {
+          vtkIdType a = use.Reversed ? ids[ids.size() - 1 - i] : ids[i];
+          vtkIdType b = use.Reversed ? ids[ids.size() - 2 - i] : ids[i + 1];
+          a = a == from ? to : a;
+          b = b == from ? to : b;
+          loops.back().push_back({ { a, b } });
+        }
+      }
+    }
+    return loops;
+  };
+  // Edges met more than once over a patch's loops (an internal line's
+  // edges come twice).
+  auto repeated = [](const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops)
+  {
+    std::vector<std::uint64_t> keys;
+    for (const auto& loop : loops)
+    {
+      for (const auto& side : loop)
+      {
+        keys.push_back(EdgeKey(side[0], side[1]));
+      }
+    }
+    std::sort(keys.begin(), keys.end());
+    vtkIdType count = 0;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    {
+      count += keys[i] == keys[i + 1] ? 1 : 0;
+    }
+    return count;
+  };
+
+  // Points met more than once along a patch's loops (two loops that touch,
+  // a loop that comes back to a point): the front would see a pinch.
+  auto pinched = [](const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops)
+  {
+    std::vector<vtkIdType> starts;
+    for (const auto& loop : loops)
+    {
+      for (const auto& side : loop)
+      {
+        starts.push_back(side[0]);
+      }
+    }
+    std::sort(starts.begin(), starts.end());
+    vtkIdType count = 0;
+    for (std::size_t i = 0; i + 1 < starts.size(); ++i)
+    {
+      count += starts[i] == starts[i + 1] ? 1 : 0;
+    }
+    return count;
+  };
+
+  // The smallest angle between the sides into and out of `at` along the
+  // loops (180 where the loops do not pass there).
+  auto narrowest = [&](
+                     const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops, vtkIdType at)
+  {
+    double smallest = 180.0;
+    for (const auto& loop : loops)
+    {
+      for (std::size_t i = 0; i < loop.size(); ++i)
+      {
+        const auto& in = loop[i];
+        const auto& out = loop[(i + 1) % loop.size()];
+        if (in[1] != at || out[0] != at)
+        {
+          continue;
+        }
+        const double* x = points.GetPoint(at);
+        const double* a = points.GetPoint(in[0]);
+        const double* b = points.GetPoint(out[1]);
+        const double u[3] = { a[0] - x[0], a[1] - x[1], a[2] - x[2] };
+        const double v[3] = { b[0] - x[0], b[1] - x[1], b[2] - x[2] };
+        const double c[3] = {
+          u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+        };
+        smallest = std::min(smallest,
+          std::atan2(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]),
+            u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) *
+            180.0 / 3.14159265358979323846);
+      }
+    }
+    return smallest;
+  };
+
+  std::vector<char> merged(static_cast<std::size_t>(host.GetNumberOfPoints()), 0);
+  for (const auto& candidate : candidates)
+  {
+    const vtkIdType l = candidate.second;
+    const vtkRemeshLine& line = features.Lines[l];
+    vtkIdType keep = line.Vertices.front(), other = line.Vertices.back();
+    if (merged[keep] || merged[other])
+    {
+      continue;
+    }
+    // The corner on more lines stays (a junction rather than a turn); a
+    // non-manifold corner always does.
+    const auto reasons = [&](vtkIdType v) { return features.CornerReasons[v]; };
+    const bool keepPinch = (reasons(keep) & vtkRemeshCornerNonManifold) != 0;
+    const bool otherPinch = (reasons(other) & vtkRemeshCornerNonManifold) != 0;
+    if (keepPinch && otherPinch)
+    {
+      continue;
+    }
+    if (otherPinch || (!keepPinch && linesAt[other].size() > linesAt[keep].size()))
+    {
+      std::swap(keep, other);
+    }
+    const vtkIdType to = lines.CornerPoint[keep];
+    const vtkIdType from = lines.CornerPoint[other];
+    if (to < 0 || from < 0 || to == from)
+    {
+      continue;
+    }
+    // No segment of another line may come to join `to` to a point that a
+    // segment already joins it to.
+    bool fit = true;
+    for (vtkIdType m : linesAt[other])
+    {
+      if (m == l)
+      {
+        continue;
+      }
+      const auto& ids = lines.Points[m];
+      for (std::size_t i = 0; fit && i + 1 < ids.size(); ++i)
+      {
+        if (ids[i] == from || ids[i + 1] == from)
+        {
+          const vtkIdType far = ids[i] == from ? ids[i + 1] : ids[i];
+          fit = far != to && !segments.Contains(EdgeKey(to, far));
+        }
+      }
+    }
+    // Every patch round the other corner keeps a front.
+    std::vector<vtkIdType> around;
+    for (vtkIdType m : linesAt[other])
+    {
+      around.insert(around.end(), linePatches[m].begin(), linePatches[m].end());
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for (std::size_t i = 0; fit && i < around.size(); ++i)
+    {
+      fit = static_cast<std::size_t>(around[i]) >= this->Keep.size() || !this->Keep[around[i]];
+      const auto before = sidesOf(around[i], -1, -1, -1);
+      const auto after = sidesOf(around[i], from, to, l);
+      for (const auto& loop : after)
+      {
+        fit = fit && loop.size() >= 3;
+        for (const auto& side : loop)
+        {
+          fit = fit && side[0] != side[1];
+        }
+      }
+      fit = fit && repeated(after) <= repeated(before) && pinched(after) <= pinched(before) &&
+            narrowest(after, to) >= std::min(this->MinimumLoopAngle,
+                                      std::min(narrowest(before, to), narrowest(before, from)));
+    }
+    if (!fit)
+    {
+      continue;
+    }
+    // Collapse: the line keeps the merged point, the other lines at the
+    // other corner start or end there.
+    segments.Erase(EdgeKey(from, to));
+    for (vtkIdType m : linesAt[other])
+    {
+      if (m == l)
+      {
+        continue;
+      }
+      auto& ids = lines.Points[m];
+      for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+      {
+        if (ids[i] == from || ids[i + 1] == from)
+        {
+          segments.Erase(EdgeKey(ids[i], ids[i + 1]));
+          const vtkIdType far = ids[i] == from ? ids[i + 1] : ids[i];
+          segments.Insert(EdgeKey(to, far));
+        }
+      }
+      std::replace(ids.begin(), ids.end(), from, to);
+      linesAt[keep].push_back(m);
+    }
+    lines.Points[l] = { to };
+    lines.CornerPoint[other] = to;
+    merged[keep] = merged[other] = 1;
+    result.Lines[l] = 1;
+    for (vtkIdType patch : around)
+    {
+      result.Patches[patch] = 1;
+    }
+    ++result.Collapsed;
+  }
+  return result;
+}
