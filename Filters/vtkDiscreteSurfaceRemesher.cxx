@@ -468,6 +468,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   meshing.MinimumAngle = this->MinimumAngle;
   vtkRemeshPatchMeshing::Result meshed;
   vtkIdType shortLineRetries = 0;
+  std::vector<std::pair<vtkIdType, std::string>> patchWarnings;
   for (;;)
   {
     meshed = meshing.Execute(
@@ -481,26 +482,46 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       triangles,
       trianglePatch,
       [this](double fraction) { return this->ReportProgress(0.15 + 0.7 * fraction); },
-      [this, &patchLocators](vtkIdType patch, const std::string& warning)
-      {
-        vtkWarningMacro("Patch " << patch << " (" << patchLocators[patch]->GetFaces().size()
-                                 << " host faces): " << warning << ".");
-      });
-    // A patch that a merged corner left unmeshable: everything again, with
-    // the short lines round that patch kept.
-    if (meshed.Status.Ok || meshed.Aborted || meshed.FailedPatch < 0 ||
-        !collapsed.Patches[meshed.FailedPatch])
+      [&patchWarnings](vtkIdType patch, const std::string& warning)
+      { patchWarnings.emplace_back(patch, warning); });
+    // A patch with a merged corner that could not be meshed, or only with
+    // a warning (a mesh that crosses itself or overlaps a neighbour is
+    // kept): everything again, with the short lines round it kept.
+    std::vector<vtkIdType> again;
+    if (!meshed.Status.Ok && !meshed.Aborted && meshed.FailedPatch >= 0)
+    {
+      again.push_back(meshed.FailedPatch);
+    }
+    for (const auto& warned : patchWarnings)
+    {
+      again.push_back(warned.first);
+    }
+    again.erase(
+      std::remove_if(
+        again.begin(), again.end(), [&](vtkIdType patch) { return !collapsed.Patches[patch]; }),
+      again.end());
+    if (meshed.Aborted || again.empty())
     {
       break;
     }
     shortLines.Keep.resize(static_cast<std::size_t>(patches.NumberOfPatches), 0);
-    shortLines.Keep[meshed.FailedPatch] = 1;
+    for (vtkIdType patch : again)
+    {
+      shortLines.Keep[patch] = 1;
+    }
+    patchWarnings.clear();
     linePoints = discretised;
     points.Truncate(linePointCount);
     triangles.clear();
     trianglePatch.clear();
     collapsed = shortLines.Execute(host, stages.Features, patches, points, linePoints);
     ++shortLineRetries;
+  }
+  for (const auto& warned : patchWarnings)
+  {
+    vtkWarningMacro("Patch " << warned.first << " ("
+                             << patchLocators[warned.first]->GetFaces().size()
+                             << " host faces): " << warned.second << ".");
   }
   if (meshed.Aborted)
   {

@@ -559,3 +559,25 @@ TEST(SharedData, ASliverIsSwappedAgainstTheHostNormals)
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_LT(result.Count("MaximumAngle"), 130.0);
 }
+
+TEST(SharedData, APatchThatAMergedCornerLeavesMeshedOnlyWithAWarningIsMeshedWithItsLines)
+{
+  // The owl at d/50 with every small patch kept (SmallPatchArea 0): a patch
+  // of one host face whose corners merged was meshed only from its host
+  // faces, over an edge that a patch before it had taken, with a warning;
+  // four edges had three triangles and the Euler characteristic was 0 where
+  // the input's is -2 (measured). A warned patch with a merged corner is
+  // meshed again like a failed one, with its lines kept.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/owl_photogrammetry_vtk.vtp", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result =
+    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetSmallPatchArea(0.0); });
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GE(result.Count("ShortLineRetries"), 1.0);
+  EXPECT_EQ(result.Messages.find("Euler characteristic"), std::string::npos) << result.Messages;
+  EXPECT_EQ(result.Messages.find("overlaps"), std::string::npos) << result.Messages;
+}
