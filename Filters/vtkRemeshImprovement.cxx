@@ -643,7 +643,17 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
               const double* b = points.GetPoint(t[(k + 2) % 3]);
               const double e[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
               double left[3];
-              vtkMath::Cross(hostNormal, e, left);
+              // In the triangle's own plane where it faces the host (on a
+              // curved patch the host's tangent plane at the point tilts
+              // away from the triangles round it).
+              double up[3] = { hostNormal[0], hostNormal[1], hostNormal[2] };
+              double own[3];
+              Normal(points.GetPoint(v), a, b, own);
+              if (vtkMath::Dot(own, hostNormal) > 0.5)
+              {
+                std::copy(own, own + 3, up);
+              }
+              vtkMath::Cross(up, e, left);
               vtkMath::Normalize(left);
               const double height = 0.5 * std::sqrt(3.0) * vtkMath::Norm(e);
               for (int c = 0; c < 3; ++c)

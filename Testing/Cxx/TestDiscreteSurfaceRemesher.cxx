@@ -20,6 +20,8 @@
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
@@ -624,6 +626,34 @@ TEST(DiscreteSurfaceRemesher, AShortLineBetweenTwoCornersGetsItsOwnTriangle)
     EXPECT_EQ(result.Count("SmallAngleTrianglesForced"), 0.0) << "h = " << h;
     EXPECT_GT(result.Count("MinimumAngleUnforced"), 25.0) << "h = " << h;
   }
+}
+
+TEST(DiscreteSurfaceRemesher, SmoothingAimsAtEquilateralTrianglesInTheirOwnPlanes)
+{
+  // A thin torus (tube radius 0.25) at h = 0.12 diagonal, about 1.5 tube
+  // radii: the triangles round a point tilt far from the host's tangent plane
+  // there. The smoothing's ideal apex of each triangle now lies in that
+  // triangle's plane; in the tangent plane it made them short across the
+  // tube (measured before: edges in band 0.821, mean quality 0.916, smallest
+  // angle 26.6; after: 0.868, 0.923, 28.7).
+  vtkNew<vtkParametricTorus> shape;
+  shape->SetRingRadius(1.0);
+  shape->SetCrossSectionRadius(0.25);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(shape);
+  source->SetUResolution(128);
+  source->SetVResolution(48);
+  source->GenerateTextureCoordinatesOff();
+  source->Update();
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputConnection(source->GetOutputPort());
+  remesher->SetRelativeEdgeLength(0.12);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), 0);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.85);
+  EXPECT_GT(result.Count("MeanQuality"), 0.92);
+  EXPECT_GT(result.Count("MinimumAngle"), 27.5);
 }
 
 TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoint)
