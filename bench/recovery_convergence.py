@@ -25,7 +25,10 @@ rim         cylinders: largest distance of the output points on a rim (the
 corner      cube: largest distance of a cube corner to its nearest output
             point (corners must not move: 0).
 flips       output triangles whose normal points against the true outward
-            normal at their centroid (each mode), summed over the modes.
+            normal at their centroid and at each of their corners (each
+            mode), summed over the modes: near a cylinder's rim the nearest
+            part of the true surface, side or cap, may differ between the
+            centroid and the corners, and a side triangle there is no flip.
 moved/undone  the tool's report: points moved and moves undone.
 
 Inputs: the analytic files of ``--data`` (default ../shared/data/analytic,
@@ -294,7 +297,10 @@ def remesh(tool, case, mode, h, folder):
     a, b, c = xyz[ids[:, 0]], xyz[ids[:, 1]], xyz[ids[:, 2]]
     normals = np.cross(b - a, c - a)
     centroids = (a + b + c) / 3.0
-    result["flips"] = int((np.einsum("ij,ij->i", normals, shape.normal(centroids)) <= 0.0).sum())
+    against = np.einsum("ij,ij->i", normals, shape.normal(centroids)) <= 0.0
+    for corner in (a, b, c):
+        against &= np.einsum("ij,ij->i", normals, shape.normal(corner)) <= 0.0
+    result["flips"] = int(against.sum())
     if isinstance(shape, Cylinder):
         # Rim points: used by the triangles of two patches (side and cap).
         patch = vtk_to_numpy(surface.GetCellData().GetArray("PatchId"))
