@@ -469,6 +469,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshPatchMeshing::Result meshed;
   vtkIdType shortLineRetries = 0;
   std::vector<std::pair<vtkIdType, std::string>> patchWarnings;
+  double shown = 0.15;
   for (;;)
   {
     meshed = meshing.Execute(
@@ -481,7 +482,12 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
       points,
       triangles,
       trianglePatch,
-      [this](double fraction) { return this->ReportProgress(0.15 + 0.7 * fraction); },
+      [this, &shown](double fraction)
+      {
+        // A second meshing (see below) does not take the bar back.
+        shown = std::max(shown, 0.15 + 0.7 * fraction);
+        return this->ReportProgress(shown);
+      },
       [&patchWarnings](vtkIdType patch, const std::string& warning)
       { patchWarnings.emplace_back(patch, warning); });
     // A patch with a merged corner that could not be meshed, or only with

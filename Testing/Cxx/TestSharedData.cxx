@@ -9,7 +9,9 @@
 #include "vtkRemeshSelfIntersection.h"
 #include "vtkSurfaceFeatureRecovery.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkIdList.h"
@@ -536,11 +538,28 @@ TEST(SharedData, APatchThatAMergedCornerLeavesUnmeshableIsMeshedWithItsLines)
   {
     return; // skipped or failed
   }
-  const RemeshTestChecks::Run result =
-    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetShortLineLength(0.5); });
+  // The progress never goes back, also across the second meshing.
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      static_cast<std::vector<double>*>(data)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  const RemeshTestChecks::Run result = RemeshWith(input,
+    0.02,
+    [&](vtkDiscreteSurfaceRemesher* r)
+    {
+      r->SetShortLineLength(0.5);
+      r->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    });
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_GE(result.Count("ShortLineRetries"), 1.0);
   EXPECT_GT(result.Count("CollapsedShortLines"), 0.0);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
 }
 
 TEST(SharedData, ASliverIsSwappedAgainstTheHostNormals)
