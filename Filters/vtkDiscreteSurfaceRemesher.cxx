@@ -468,7 +468,13 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   meshing.MinimumAngle = this->MinimumAngle;
   vtkRemeshPatchMeshing::Result meshed;
   vtkIdType shortLineRetries = 0;
-  std::vector<std::pair<vtkIdType, std::string>> patchWarnings;
+  struct PatchWarning
+  {
+    vtkIdType Patch;
+    std::string Text;
+    bool Flawed;
+  };
+  std::vector<PatchWarning> patchWarnings;
   double shown = 0.15;
   for (;;)
   {
@@ -488,11 +494,13 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
         shown = std::max(shown, 0.15 + 0.7 * fraction);
         return this->ReportProgress(shown);
       },
-      [&patchWarnings](vtkIdType patch, const std::string& warning)
-      { patchWarnings.emplace_back(patch, warning); });
+      [&patchWarnings](vtkIdType patch, const std::string& warning, bool flawed) {
+        patchWarnings.push_back({ patch, warning, flawed });
+      });
     // A patch with a merged corner that could not be meshed, or only with
-    // a warning (a mesh that crosses itself or overlaps a neighbour is
-    // kept): everything again, with the short lines round it kept.
+    // a flawed mesh (one that crosses itself, overlaps a neighbour or has
+    // triangles turned over): everything again, with the short lines round
+    // it kept.
     std::vector<vtkIdType> again;
     if (!meshed.Status.Ok && !meshed.Aborted && meshed.FailedPatch >= 0)
     {
@@ -500,7 +508,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     }
     for (const auto& warned : patchWarnings)
     {
-      again.push_back(warned.first);
+      if (warned.Flawed)
+      {
+        again.push_back(warned.Patch);
+      }
     }
     again.erase(
       std::remove_if(
@@ -525,9 +536,9 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   }
   for (const auto& warned : patchWarnings)
   {
-    vtkWarningMacro("Patch " << warned.first << " ("
-                             << patchLocators[warned.first]->GetFaces().size()
-                             << " host faces): " << warned.second << ".");
+    vtkWarningMacro("Patch " << warned.Patch << " ("
+                             << patchLocators[warned.Patch]->GetFaces().size()
+                             << " host faces): " << warned.Text << ".");
   }
   if (meshed.Aborted)
   {

@@ -246,9 +246,11 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   const vtkRemeshEdgeSet& taken,
   const vtkRemeshEdgeSet& lineEdges,
   std::string& warning,
+  bool& flawed,
   const std::function<bool(double)>& progress = nullptr)
 {
   warning.clear();
+  flawed = false;
   // `progress` (the fraction of the front done; true: stop) stops every
   // attempt: the patch then fails with "aborted".
   bool stopped = false;
@@ -410,6 +412,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     {
       points = std::move(collided.Points);
       triangles = std::move(collided.Triangles);
+      flawed = true;
       warning = "no mesh of it that leaves the edges of the patches meshed before alone was "
                 "found (" +
         message + "); the one from its host faces is kept, and overlaps one of them";
@@ -421,6 +424,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     }
     points = std::move(crossed.Points);
     triangles = std::move(crossed.Triangles);
+    flawed = true;
     warning = "no mesh of it without crossing triangles was found (" + message +
       "); one with " + std::to_string(crossed.Pairs) + " pair(s) of intersecting triangles is kept";
     return vtkRemeshStatus{};
@@ -563,6 +567,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   }
   if (turned.Ok)
   {
+    flawed = true;
     warning = "the advancing front could not close (" + advanced.Message +
       ") and meshing it from its host faces failed (" + kept.Message +
       "); the front's mesh with triangles turned over is kept";
@@ -619,6 +624,7 @@ struct PatchMeshing
   {
     vtkRemeshStatus Result;
     std::string Warning;
+    bool Flawed = false;        ///< kept although its triangles cross, overlap or turn over
     vtkRemeshMeshPoints Points; ///< the new points only
     std::vector<vtkIdType> Triangles;
     vtkRemeshAdvancingFront::Counts Front;
@@ -632,7 +638,7 @@ struct PatchMeshing
     std::vector<vtkIdType>& triangles,
     std::vector<vtkIdType>& trianglePatch,
     const std::function<bool(double)>& progress,
-    const std::function<void(vtkIdType, const std::string&)>& warn)
+    const std::function<void(vtkIdType, const std::string&, bool)>& warn)
   {
     const vtkIdType linePointCount = points.GetNumberOfPoints();
     const vtkRemeshMeshPoints linePoints = points;
@@ -696,10 +702,24 @@ struct PatchMeshing
             {
               Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
               workspace.Truncate(linePointCount);
-              mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features,
-                this->Patches, this->LinePoints, this->Size, this->Euler[patch],
-                this->MinimumAngle, workspace, mesh.Triangles, mesh.Front, mesh.Local,
-                mesh.Retries, none, lineEdges, mesh.Warning, within);
+              mesh.Result = MeshPatch(*locators[patch],
+                this->Host,
+                this->Features,
+                this->Patches,
+                this->LinePoints,
+                this->Size,
+                this->Euler[patch],
+                this->MinimumAngle,
+                workspace,
+                mesh.Triangles,
+                mesh.Front,
+                mesh.Local,
+                mesh.Retries,
+                none,
+                lineEdges,
+                mesh.Warning,
+                mesh.Flawed,
+                within);
               mesh.Points = Slice(workspace, linePointCount);
               meshed(1);
             }
@@ -721,9 +741,24 @@ struct PatchMeshing
         if (here)
         {
           mesh = Mesh();
-          mesh.Result = MeshPatch(*locators[patch], this->Host, this->Features, this->Patches,
-            this->LinePoints, this->Size, this->Euler[patch], this->MinimumAngle, points,
-            mesh.Triangles, mesh.Front, mesh.Local, mesh.Retries, taken, lineEdges, mesh.Warning, within);
+          mesh.Result = MeshPatch(*locators[patch],
+            this->Host,
+            this->Features,
+            this->Patches,
+            this->LinePoints,
+            this->Size,
+            this->Euler[patch],
+            this->MinimumAngle,
+            points,
+            mesh.Triangles,
+            mesh.Front,
+            mesh.Local,
+            mesh.Retries,
+            taken,
+            lineEdges,
+            mesh.Warning,
+            mesh.Flawed,
+            within);
           if (stop)
           {
             this->Out.Aborted = true;
@@ -733,7 +768,7 @@ struct PatchMeshing
         this->Add(mesh);
         if (!mesh.Warning.empty())
         {
-          warn(patch, mesh.Warning);
+          warn(patch, mesh.Warning, mesh.Flawed);
         }
         if (!mesh.Result.Ok)
         {
@@ -820,7 +855,7 @@ vtkRemeshPatchMeshing::Result vtkRemeshPatchMeshing::Execute(const vtkRemeshHost
   std::vector<vtkIdType>& triangles,
   std::vector<vtkIdType>& trianglePatch,
   const std::function<bool(double)>& progress,
-  const std::function<void(vtkIdType, const std::string&)>& warn) const
+  const std::function<void(vtkIdType, const std::string&, bool)>& warn) const
 {
   PatchMeshing meshing{ host, features, patches, linePoints, size, this->MinimumAngle,
     PatchEulerCharacteristics(host, patches) };

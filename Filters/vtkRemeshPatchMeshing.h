@@ -60,7 +60,9 @@ public:
   /// every patch's new points and triangles are appended, with the patch of
   /// each triangle in `trianglePatch`. `locators` has one locator per patch.
   /// `progress` gets the fraction done, from the calling thread only, and
-  /// returns true to stop; `warn` gets each patch's warning, in patch order.
+  /// returns true to stop; `warn` gets each patch's warning, in patch order,
+  /// and whether the mesh kept is flawed (its triangles cross, overlap a
+  /// patch meshed before or are turned over).
   Result Execute(const vtkRemeshHostSurface& host,
     const vtkRemeshFeatures& features,
     const vtkRemeshPatches& patches,
@@ -71,7 +73,7 @@ public:
     std::vector<vtkIdType>& triangles,
     std::vector<vtkIdType>& trianglePatch,
     const std::function<bool(double)>& progress,
-    const std::function<void(vtkIdType, const std::string&)>& warn) const;
+    const std::function<void(vtkIdType, const std::string&, bool)>& warn) const;
 };
 
 #endif

@@ -84,7 +84,7 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
   for (std::size_t l = 0; l < numberOfLines; ++l)
   {
     const vtkRemeshLine& line = features.Lines[l];
-    if (line.Closed || line.Internal || linePatches[l].empty() || lines.Points[l].size() != 2 ||
+    if (line.Closed || linePatches[l].empty() || lines.Points[l].size() != 2 ||
         line.Vertices.front() == line.Vertices.back())
     {
       continue;

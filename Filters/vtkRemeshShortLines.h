@@ -20,10 +20,11 @@
  * less than MinimumLoopAngle (the end of a strip narrower than the line),
  * or when two lines would share a segment: patches and the conforming
  * boundary stay as they were. Where the front or the local remesher still
- * cannot mesh a patch with a merged corner, the remesher meshes again with
- * that patch's lines kept (Keep). Each corner takes
+ * cannot mesh a patch with a merged corner, or only with a flawed mesh, the
+ * remesher meshes again with that patch's lines kept (Keep). Each corner takes
  * part in one collapse at most, so no chain of them drifts further than
- * Length. Closed and internal lines are left alone.
+ * Length. Closed lines are left alone; an internal line (inside one patch,
+ * met twice along its loop) is merged like the others.
  *
  * Works on the discretised lines (vtkRemeshLinePoints): the collapsed line
  * keeps one point, the merged corner; the other corner's point is no longer

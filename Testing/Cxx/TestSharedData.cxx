@@ -600,3 +600,27 @@ TEST(SharedData, APatchThatAMergedCornerLeavesMeshedOnlyWithAWarningIsMeshedWith
   EXPECT_EQ(result.Messages.find("Euler characteristic"), std::string::npos) << result.Messages;
   EXPECT_EQ(result.Messages.find("overlaps"), std::string::npos) << result.Messages;
 }
+
+TEST(SharedData, ShortInnerLinesMergeBesideAPatchMeshedFromItsHostFaces)
+{
+  // The plane at d/100: two inner lines of 0.027 h between corners, inside
+  // the fuselage's patch, made needles (measured before: largest angle
+  // 166.2 degrees, 0.203% of triangles below q 0.5). That patch is meshed
+  // from its host faces with or without merges, with a warning that its
+  // front could not close: a valid mesh, so it is not meshed again and the
+  // merges stay (measured before this distinction: one retry, no merge).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("aero/plane_netgen.stl", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshWith(input, 0.01, [](vtkDiscreteSurfaceRemesher*) {});
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GE(result.Count("CollapsedShortLines"), 2.0);
+  EXPECT_EQ(result.Count("ShortLineRetries"), 0.0);
+  EXPECT_GE(result.Count("LocalRemeshedPatches"), 1.0);
+  EXPECT_LT(result.Count("MaximumAngle"), 160.0);
+  EXPECT_LE(result.Count("LowQualityFraction"), 0.002);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
