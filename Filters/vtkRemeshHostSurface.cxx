@@ -114,6 +114,20 @@ void vtkRemeshHostSurface::VertexSides(vtkIdType vertex,
 }
 
 //------------------------------------------------------------------------------
+double vtkRemeshHostSurface::PathLength(const std::vector<vtkIdType>& vertices) const
+{
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < vertices.size(); ++i)
+  {
+    const double* a = this->GetPoint(vertices[i]);
+    const double* b = this->GetPoint(vertices[i + 1]);
+    length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  return length;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkRemeshHostSurface::FindEdge(vtkIdType a, vtkIdType b) const
 {
   if (a < 0 || b < 0 || a >= this->GetNumberOfPoints() || b >= this->GetNumberOfPoints())

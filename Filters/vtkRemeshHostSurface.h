@@ -95,6 +95,9 @@ public:
   /// The edge joining vertices a and b, or -1 if there is none.
   vtkIdType FindEdge(vtkIdType a, vtkIdType b) const;
 
+  /// The length of the polyline through `vertices` (a line's host path).
+  double PathLength(const std::vector<vtkIdType>& vertices) const;
+
   /// The corner index (0..2) of `face` at `vertex` (which must be one).
   int Corner(vtkIdType face, vtkIdType vertex) const
   {

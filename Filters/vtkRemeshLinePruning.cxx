@@ -6,7 +6,6 @@
 #include "vtkRemeshUnionFind.h"
 
 #include <algorithm>
-#include <cmath>
 #include <unordered_map>
 
 //------------------------------------------------------------------------------
@@ -34,13 +33,7 @@ vtkIdType vtkRemeshLinePruning::Execute(const vtkRemeshHostSurface& host,
     }
     ++ends[line.Vertices.front()];
     ++ends[line.Vertices.back()];
-    for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
-    {
-      const double* a = host.GetPoint(line.Vertices[i]);
-      const double* b = host.GetPoint(line.Vertices[i + 1]);
-      lengths[l] += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                              (a[2] - b[2]) * (a[2] - b[2]));
-    }
+    lengths[l] = host.PathLength(line.Vertices);
   }
   vtkIdType removed = 0;
   // Small clusters of ridges inside a patch, touching no other line (noise

@@ -169,10 +169,9 @@ std::vector<char> vtkRemeshNarrowStrips::Execute(const vtkRemeshHostSurface& hos
     {
       continue;
     }
+    length[l] = host.PathLength(line.Vertices);
     for (std::size_t i = 0; i < line.Edges.size(); ++i)
     {
-      length[l] += std::sqrt(vtkMath::Distance2BetweenPoints(
-        host.GetPoint(line.Vertices[i]), host.GetPoint(line.Vertices[i + 1])));
       const vtkIdType e = line.Edges[i];
       if (host.EdgeFaces.GetRowSize(e) == 2)
       {

@@ -15,19 +15,6 @@
 namespace
 {
 constexpr auto EdgeKey = &vtkRemeshEdgeSet::UndirectedKey;
-
-double PathLength(const vtkRemeshHostSurface& host, const vtkRemeshLine& line)
-{
-  double length = 0.0;
-  for (std::size_t i = 0; i + 1 < line.Vertices.size(); ++i)
-  {
-    const double* a = host.GetPoint(line.Vertices[i]);
-    const double* b = host.GetPoint(line.Vertices[i + 1]);
-    length += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-                        (b[2] - a[2]) * (b[2] - a[2]));
-  }
-  return length;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -89,7 +76,7 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     {
       continue;
     }
-    const double length = PathLength(host, line);
+    const double length = host.PathLength(line.Vertices);
     if (length < this->Length)
     {
       candidates.emplace_back(length, static_cast<vtkIdType>(l));
