@@ -702,24 +702,7 @@ struct PatchMeshing
             {
               Mesh& mesh = meshes[static_cast<std::size_t>(patch - begin)];
               workspace.Truncate(linePointCount);
-              mesh.Result = MeshPatch(*locators[patch],
-                this->Host,
-                this->Features,
-                this->Patches,
-                this->LinePoints,
-                this->Size,
-                this->Euler[patch],
-                this->MinimumAngle,
-                workspace,
-                mesh.Triangles,
-                mesh.Front,
-                mesh.Local,
-                mesh.Retries,
-                none,
-                lineEdges,
-                mesh.Warning,
-                mesh.Flawed,
-                within);
+              this->MeshOne(*locators[patch], workspace, none, lineEdges, within, mesh);
               mesh.Points = Slice(workspace, linePointCount);
               meshed(1);
             }
@@ -741,24 +724,7 @@ struct PatchMeshing
         if (here)
         {
           mesh = Mesh();
-          mesh.Result = MeshPatch(*locators[patch],
-            this->Host,
-            this->Features,
-            this->Patches,
-            this->LinePoints,
-            this->Size,
-            this->Euler[patch],
-            this->MinimumAngle,
-            points,
-            mesh.Triangles,
-            mesh.Front,
-            mesh.Local,
-            mesh.Retries,
-            taken,
-            lineEdges,
-            mesh.Warning,
-            mesh.Flawed,
-            within);
+          this->MeshOne(*locators[patch], points, taken, lineEdges, within, mesh);
           if (stop)
           {
             this->Out.Aborted = true;
@@ -801,6 +767,36 @@ struct PatchMeshing
   }
 
 private:
+  // Meshes one patch onto `points` (the line points, then the new points),
+  // into `mesh`, leaving alone the edges in `taken`.
+  void MeshOne(vtkRemeshHostLocator& locator,
+    vtkRemeshMeshPoints& points,
+    const vtkRemeshEdgeSet& taken,
+    const vtkRemeshEdgeSet& lineEdges,
+    const std::function<bool(double)>& progress,
+    Mesh& mesh) const
+  {
+    const vtkIdType patch = locator.GetPatch();
+    mesh.Result = MeshPatch(locator,
+      this->Host,
+      this->Features,
+      this->Patches,
+      this->LinePoints,
+      this->Size,
+      this->Euler[patch],
+      this->MinimumAngle,
+      points,
+      mesh.Triangles,
+      mesh.Front,
+      mesh.Local,
+      mesh.Retries,
+      taken,
+      lineEdges,
+      mesh.Warning,
+      mesh.Flawed,
+      progress);
+  }
+
   void Add(const Mesh& mesh)
   {
     this->Out.Front += mesh.Front;
