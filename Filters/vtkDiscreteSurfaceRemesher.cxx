@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDiscreteSurfaceRemesher.h"
 
-#include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -341,39 +340,21 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshBackgroundSize::Sizes dataSizes;
   if (this->SizeArrayName && this->SizeArrayName[0])
   {
-    vtkDataArray* array = input->GetPointData()->GetArray(this->SizeArrayName);
-    if (!array)
-    {
-      vtkErrorMacro("Cannot remesh: the input has no point array named '"
-                    << this->SizeArrayName << "' for the sizes (SizeArrayName).");
-      return 0;
-    }
-    if (array->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro("Cannot remesh: the size array '"
-                    << this->SizeArrayName << "' has " << array->GetNumberOfComponents()
-                    << " components; one desired edge length per point is expected.");
-      return 0;
-    }
     const auto& toInput = stages.Prepared.PointToInputPoint;
-    vtkIdType unusable = 0;
-    for (std::size_t v = 0; v < toInput.size(); ++v)
+    const vtkRemeshBackgroundSize::Result fromInput = vtkRemeshBackgroundSize::FromPointArray(
+      host, toInput, input->GetPointData()->GetArray(this->SizeArrayName), this->SizeArrayName);
+    if (!fromInput.Status.Ok)
     {
-      const double s = array->GetComponent(toInput[v], 0);
-      const bool usable = std::isfinite(s) && s > 0.0;
-      unusable += usable ? 0 : 1;
-      const double* x = host.GetPoint(static_cast<vtkIdType>(v));
-      if (usable && host.VertexFaces.GetRowSize(static_cast<vtkIdType>(v)) > 0)
-      {
-        dataSizes.push_back({ { x[0], x[1], x[2], s } });
-      }
+      vtkErrorMacro("Cannot remesh: " << fromInput.Status.Message << ".");
+      return 0;
     }
-    if (unusable > 0)
+    if (fromInput.Unusable > 0)
     {
-      vtkWarningMacro(<< unusable << " of the " << toInput.size() << " values of the size array '"
-                      << this->SizeArrayName
+      vtkWarningMacro(<< fromInput.Unusable << " of the " << toInput.size()
+                      << " values of the size array '" << this->SizeArrayName
                       << "' are not positive numbers; the target size is used there.");
     }
+    dataSizes = fromInput.Points;
   }
   vtkDataSet* backgroundMesh = vtkDataSet::GetData(inputVector[2]);
   const vtkRemeshBackgroundSize::Samples samples =

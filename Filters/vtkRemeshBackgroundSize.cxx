@@ -15,6 +15,34 @@
 #include <cmath>
 #include <string>
 
+namespace
+{
+// `values`, the array of desired edge lengths called `what` 'name', is one
+// with one component; `missing` says why not where there is none.
+vtkRemeshStatus CheckSizeArray(vtkDataArray* values,
+  const std::string& what,
+  const std::string& name,
+  const std::string& missing)
+{
+  if (!values)
+  {
+    return { false, missing };
+  }
+  if (values->GetNumberOfComponents() != 1)
+  {
+    return { false,
+      "the " + what + " '" + name + "' has " + std::to_string(values->GetNumberOfComponents()) +
+        " components; one desired edge length per point is expected" };
+  }
+  return {};
+}
+
+bool Usable(double size)
+{
+  return std::isfinite(size) && size > 0.0;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 vtkRemeshBackgroundSize::Samples vtkRemeshBackgroundSize::SamplePoints(
   const vtkRemeshHostSurface& host,
@@ -112,19 +140,14 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const Samples& 
   }
   vtkDataArray* values =
     name.empty() ? nullptr : background->GetPointData()->GetArray(name.c_str());
-  if (!values)
+  result.Status = CheckSizeArray(values,
+    "background array",
+    name,
+    name.empty() ? std::string("a background mesh needs BackgroundArrayName, the point array of "
+                               "its desired edge lengths")
+                 : "the background mesh has no point array named '" + name + "'");
+  if (!result.Status.Ok)
   {
-    result.Status = { false,
-      name.empty() ? std::string("a background mesh needs BackgroundArrayName, the point array of "
-                                 "its desired edge lengths")
-                   : "the background mesh has no point array named '" + name + "'" };
-    return result;
-  }
-  if (values->GetNumberOfComponents() != 1)
-  {
-    result.Status = { false,
-      "the background array '" + name + "' has " + std::to_string(values->GetNumberOfComponents()) +
-        " components; one desired edge length per point is expected" };
     return result;
   }
   vtkNew<vtkPoints> points;
@@ -156,13 +179,44 @@ vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::Execute(const Samples& 
       continue;
     }
     const double s = sizes->GetComponent(p, 0);
-    if (!(std::isfinite(s) && s > 0.0))
+    if (!Usable(s))
     {
       ++result.Unusable;
       continue;
     }
     const auto& x = samples[static_cast<std::size_t>(p)];
     result.Points.push_back({ { x[0], x[1], x[2], s } });
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+vtkRemeshBackgroundSize::Result vtkRemeshBackgroundSize::FromPointArray(
+  const vtkRemeshHostSurface& host,
+  const std::vector<vtkIdType>& toInput,
+  vtkDataArray* values,
+  const char* name)
+{
+  Result result;
+  const std::string arrayName = name ? name : "";
+  result.Status = CheckSizeArray(values,
+    "size array",
+    arrayName,
+    "the input has no point array named '" + arrayName + "' for the sizes (SizeArrayName)");
+  if (!result.Status.Ok)
+  {
+    return result;
+  }
+  for (std::size_t v = 0; v < toInput.size(); ++v)
+  {
+    const double s = values->GetComponent(toInput[v], 0);
+    const bool usable = Usable(s);
+    result.Unusable += usable ? 0 : 1;
+    const double* x = host.GetPoint(static_cast<vtkIdType>(v));
+    if (usable && host.VertexFaces.GetRowSize(static_cast<vtkIdType>(v)) > 0)
+    {
+      result.Points.push_back({ { x[0], x[1], x[2], s } });
+    }
   }
   return result;
 }

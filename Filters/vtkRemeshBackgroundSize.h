@@ -17,6 +17,10 @@
  *
  * A point source (x, y, z, radius, size) asks for its size at the samples
  * within its radius (at least a minimum reach).
+ *
+ * The input's own point array of desired edge lengths (SizeArrayName) is
+ * read at the host's vertices (FromPointArray), with the same checks as a
+ * background array.
  */
 #ifndef vtkRemeshBackgroundSize_h
 #define vtkRemeshBackgroundSize_h
@@ -28,6 +32,7 @@
 #include <cstddef> // for std::size_t
 #include <vector>  // for std::vector
 
+class vtkDataArray;
 class vtkDataSet;
 class vtkRemeshHostSurface;
 
@@ -47,6 +52,15 @@ public:
 
   /// The background's array at the samples.
   static Result Execute(const Samples& samples, vtkDataSet* background, const char* arrayName);
+
+  /// The input's point array `values` (named `name`; null where the input
+  /// has no such array) at the host's vertices that have faces, vertex v
+  /// reading the value of its input point `toInput[v]`. Unusable counts the
+  /// vertices whose value is not a positive number.
+  static Result FromPointArray(const vtkRemeshHostSurface& host,
+    const std::vector<vtkIdType>& toInput,
+    vtkDataArray* values,
+    const char* name);
 
   /// The host's vertices and, on faces longer than `spacing`, the inner
   /// points of a barycentric grid about that far apart.
