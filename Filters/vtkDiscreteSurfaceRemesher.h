@@ -156,10 +156,11 @@ public:
 
   ///@{
   /**
-   * Rounds of mesh improvement after the front closes: each moves interior
-   * points towards the centre of their neighbours on the host surface and
-   * then swaps edges (max-min angle); 0 keeps only the swaps. Line and
-   * corner points never move. Range [0, 20]. Default 2.
+   * Rounds of mesh improvement after the front closes: each swaps edges
+   * that bring valences closer to the ideal, moves interior points towards
+   * the centre of their neighbours on the host surface and then swaps edges
+   * (max-min angle); 0 keeps only the max-min swaps. Line and corner points
+   * never move. Range [0, 20]. Default 2.
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 20);
   vtkGetMacro(SmoothingIterations, int);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <unordered_map>
 
 namespace
 {
@@ -61,6 +62,48 @@ double Quality(const double* a,
   }
   const double q = 4.0 * std::sqrt(3.0) * area / sum;
   return vtkMath::Dot(n, up) > 0.0 ? q : -q;
+}
+
+//------------------------------------------------------------------------------
+// Swaps the edge p - q of half-edges h1 (in t1 = (p, q, r)) and h2 (in
+// t2 = (q, p, s)): t1 becomes (r, p, s) and t2 (s, q, r), the outer
+// half-edges re-linked and the edge set updated.
+void SwapEdge(vtkRemeshImprovement::Adjacency& adjacency,
+  std::vector<vtkIdType>& triangles,
+  vtkIdType h1,
+  vtkIdType h2)
+{
+  auto& opposite = adjacency.Opposite;
+  const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
+  const int k1 = static_cast<int>(h1 % 3), k2 = static_cast<int>(h2 % 3);
+  const vtkIdType p = triangles[3 * t1 + k1];
+  const vtkIdType q = triangles[3 * t1 + (k1 + 1) % 3];
+  const vtkIdType r = triangles[3 * t1 + (k1 + 2) % 3];
+  const vtkIdType s = triangles[3 * t2 + (k2 + 2) % 3];
+  const vtkIdType qr = opposite[3 * t1 + (k1 + 1) % 3];
+  const vtkIdType rp = opposite[3 * t1 + (k1 + 2) % 3];
+  const vtkIdType ps = opposite[3 * t2 + (k2 + 1) % 3];
+  const vtkIdType sq = opposite[3 * t2 + (k2 + 2) % 3];
+  triangles[3 * t1] = r;
+  triangles[3 * t1 + 1] = p;
+  triangles[3 * t1 + 2] = s;
+  triangles[3 * t2] = s;
+  triangles[3 * t2 + 1] = q;
+  triangles[3 * t2 + 2] = r;
+  const vtkIdType outer[4] = { rp, ps, sq, qr };
+  const vtkIdType inner[4] = { 3 * t1, 3 * t1 + 1, 3 * t2, 3 * t2 + 1 };
+  for (int k = 0; k < 4; ++k)
+  {
+    opposite[inner[k]] = outer[k];
+    if (outer[k] >= 0)
+    {
+      opposite[outer[k]] = inner[k];
+    }
+  }
+  opposite[3 * t1 + 2] = 3 * t2 + 2;
+  opposite[3 * t2 + 2] = 3 * t1 + 2;
+  adjacency.Edges.Erase(EdgeKey(p, q));
+  adjacency.Edges.Insert(EdgeKey(r, s));
 }
 } // namespace
 
@@ -264,32 +307,7 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
         changedNext[t1] = 1; // the other edge r - s may be swapped away meanwhile
         continue;
       }
-      // Outer half-edges and their opposites, then the new triangles
-      // t1 = (r, p, s) and t2 = (s, q, r) with the new edge between them.
-      const vtkIdType qr = opposite[3 * t1 + (k1 + 1) % 3];
-      const vtkIdType rp = opposite[3 * t1 + (k1 + 2) % 3];
-      const vtkIdType ps = opposite[3 * t2 + (k2 + 1) % 3];
-      const vtkIdType sq = opposite[3 * t2 + (k2 + 2) % 3];
-      triangles[3 * t1] = r;
-      triangles[3 * t1 + 1] = p;
-      triangles[3 * t1 + 2] = s;
-      triangles[3 * t2] = s;
-      triangles[3 * t2 + 1] = q;
-      triangles[3 * t2 + 2] = r;
-      const vtkIdType outer[4] = { rp, ps, sq, qr };
-      const vtkIdType inner[4] = { 3 * t1, 3 * t1 + 1, 3 * t2, 3 * t2 + 1 };
-      for (int k = 0; k < 4; ++k)
-      {
-        opposite[inner[k]] = outer[k];
-        if (outer[k] >= 0)
-        {
-          opposite[outer[k]] = inner[k];
-        }
-      }
-      opposite[3 * t1 + 2] = 3 * t2 + 2;
-      opposite[3 * t2 + 2] = 3 * t1 + 2;
-      edges.Erase(EdgeKey(p, q));
-      edges.Insert(EdgeKey(r, s));
+      SwapEdge(adjacency, triangles, h1, h2);
       // Their other edges are tried again, later in this pass and in the next.
       changed[t1] = changed[t2] = 1;
       changedNext[t1] = changedNext[t2] = 1;
@@ -303,6 +321,135 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
     }
     changed.swap(changedNext);
     std::fill(changedNext.begin(), changedNext.end(), 0);
+  }
+  return swaps;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshImprovement::SwapForValence(Adjacency& adjacency,
+  const std::vector<vtkIdType>& trianglePatch,
+  const vtkRemeshMeshPoints& points,
+  std::vector<vtkIdType>& triangles,
+  int passes) const
+{
+  const double cosDihedral = std::cos(vtkMath::RadiansFromDegrees(this->MaximumDihedral));
+  const vtkIdType halves = static_cast<vtkIdType>(triangles.size());
+  const std::size_t count = triangles.size() / 3;
+  auto& opposite = adjacency.Opposite;
+  // Per point and patch, the triangles there and the angle that they fill,
+  // whose sixth is the ideal count: 6 inside a flat patch, 3 along a
+  // straight line, fewer at an acute corner. Swaps leave each point's angle
+  // as it is. Inner points have one patch; line points, a fan per patch
+  // (keyed by point and patch: fewer than 2^24 patches).
+  struct Fan
+  {
+    int Count = 0;
+    double Angle = 0.0;
+  };
+  std::vector<Fan> inner(static_cast<std::size_t>(points.GetNumberOfPoints()));
+  std::unordered_map<std::uint64_t, Fan> onLines;
+  auto fanOf = [&](vtkIdType v, vtkIdType t) -> Fan&
+  {
+    if (points.Kind[v] == vtkRemeshPointKind::Interior)
+    {
+      return inner[v];
+    }
+    return onLines[(static_cast<std::uint64_t>(v) << 24) ^
+                   static_cast<std::uint64_t>(trianglePatch[t])];
+  };
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType v = triangles[3 * t + k];
+      const double* x = points.GetPoint(v);
+      const double* a = points.GetPoint(triangles[3 * t + (k + 1) % 3]);
+      const double* b = points.GetPoint(triangles[3 * t + (k + 2) % 3]);
+      const double u[3] = { a[0] - x[0], a[1] - x[1], a[2] - x[2] };
+      const double w[3] = { b[0] - x[0], b[1] - x[1], b[2] - x[2] };
+      Fan& fan = fanOf(v, static_cast<vtkIdType>(t));
+      ++fan.Count;
+      fan.Angle += vtkMath::AngleBetweenVectors(u, w);
+    }
+  }
+  const double sixth = vtkMath::Pi() / 3.0;
+  vtkIdType swaps = 0;
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    vtkIdType done = 0;
+    for (vtkIdType h1 = 0; h1 < halves; ++h1)
+    {
+      const vtkIdType h2 = opposite[h1];
+      if (h2 < h1)
+      {
+        continue; // inner edges once; lines and junctions never
+      }
+      const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
+      if (trianglePatch[t1] != trianglePatch[t2])
+      {
+        continue;
+      }
+      const int k1 = static_cast<int>(h1 % 3), k2 = static_cast<int>(h2 % 3);
+      const vtkIdType p = triangles[3 * t1 + k1];
+      const vtkIdType q = triangles[3 * t1 + (k1 + 1) % 3];
+      const vtkIdType r = triangles[3 * t1 + (k1 + 2) % 3];
+      if (triangles[3 * t2 + k2] != q || triangles[3 * t2 + (k2 + 1) % 3] != p)
+      {
+        continue;
+      }
+      const vtkIdType s = triangles[3 * t2 + (k2 + 2) % 3];
+      if (r == s)
+      {
+        continue;
+      }
+      // The sum of the squared excesses over the ideal counts falls by
+      // 2 (e_p + e_q - e_r - e_s) - 4 when p - q becomes r - s.
+      Fan& fp = fanOf(p, t1);
+      Fan& fq = fanOf(q, t1);
+      Fan& fr = fanOf(r, t1);
+      Fan& fs = fanOf(s, t1);
+      auto excess = [sixth](const Fan& fan) { return fan.Count - fan.Angle / sixth; };
+      if (!(excess(fp) + excess(fq) - excess(fr) - excess(fs) > 2.0))
+      {
+        continue;
+      }
+      // The shape may lose a quarter of its smallest sine (the smoothing
+      // that follows opens it again), not turn, nor cut through a bend.
+      const double* xp = points.GetPoint(p);
+      const double* xq = points.GetPoint(q);
+      const double* xr = points.GetPoint(r);
+      const double* xs = points.GetPoint(s);
+      const double before =
+        std::min(vtkRemeshSmallestSine(xp, xq, xr), vtkRemeshSmallestSine(xq, xp, xs));
+      if (!(std::min(vtkRemeshSmallestSine(xr, xp, xs), vtkRemeshSmallestSine(xs, xq, xr)) >=
+            0.75 * before))
+      {
+        continue;
+      }
+      double n1[3], n2[3], m1[3], m2[3];
+      Normal(xr, xp, xs, m1);
+      Normal(xs, xq, xr, m2);
+      Normal(xp, xq, xr, n1);
+      Normal(xq, xp, xs, n2);
+      const double up[3] = { n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2] };
+      if (vtkMath::Dot(n1, n2) < cosDihedral || vtkMath::Dot(m1, m2) < cosDihedral ||
+          vtkMath::Dot(m1, up) <= 0.0 || vtkMath::Dot(m2, up) <= 0.0 ||
+          adjacency.Edges.Contains(EdgeKey(r, s)))
+      {
+        continue;
+      }
+      SwapEdge(adjacency, triangles, h1, h2);
+      --fp.Count;
+      --fq.Count;
+      ++fr.Count;
+      ++fs.Count;
+      ++done;
+    }
+    swaps += done;
+    if (done == 0)
+    {
+      break;
+    }
   }
   return swaps;
 }
@@ -729,6 +876,12 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
   };
   for (int iteration = 0; iteration < this->Iterations; ++iteration)
   {
+    if (full)
+    {
+      // Valences towards the ideal first; the smoothing then opens the
+      // triangles those swaps leave skewed.
+      counts.Swaps += this->SwapForValence(adjacency, trianglePatch, points, triangles);
+    }
     smoothAndSwap();
   }
   // Needles that swaps and moves could not open: one short edge collapsed

@@ -13,6 +13,11 @@
  *   swap does not cut through the surface) whose new normals agree; where
  *   one of the two is a sliver, whose own normal is noise at its scale,
  *   against the host normals under the four points instead (Host);
+ * - valence swaps, before each round of smoothing: an edge is swapped when
+ *   that brings the four points' triangle counts in the patch closer to
+ *   the ideal (a sixth of the angle that they fill: 6 inside a flat patch,
+ *   3 on a straight line), as in isotropic remeshing, if the pair keeps
+ *   three quarters of its smallest sine; the smoothing then opens them;
  * - smoothing: each interior point moves towards the centre of its
  *   neighbours, is projected back onto its own patch of the host (so it stays
  *   on the input surface and keeps a host face and barycentric coordinates
@@ -89,6 +94,16 @@ public:
     const vtkRemeshMeshPoints& points,
     std::vector<vtkIdType>& triangles,
     double angle = 25.0) const;
+
+  /// Swaps edges that bring the valences closer to the ideal (a sixth of
+  /// the angle that a point's triangles in the patch fill: 6 inside a flat
+  /// patch, 3 on a straight line), keeping at least three quarters of the
+  /// pair's smallest sine (at most `passes` sweeps); returns the count.
+  vtkIdType SwapForValence(Adjacency& adjacency,
+    const std::vector<vtkIdType>& trianglePatch,
+    const vtkRemeshMeshPoints& points,
+    std::vector<vtkIdType>& triangles,
+    int passes = 5) const;
 
   /// Swaps edges until none improves (at most `passes` sweeps); returns the count.
   vtkIdType Swap(Adjacency& adjacency,

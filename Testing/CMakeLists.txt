@@ -24,6 +24,7 @@ set(test_sources
   Cxx/TestRemeshHostLocator.cxx
   Cxx/TestRemeshHostPreparation.cxx
   Cxx/TestRemeshHostSurface.cxx
+  Cxx/TestRemeshImprovement.cxx
   Cxx/TestRemeshLineSmoothing.cxx
   Cxx/TestRemeshLocalRemesher.cxx
   Cxx/TestRemeshMoveGuard.cxx

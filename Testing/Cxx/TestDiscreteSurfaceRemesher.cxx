@@ -20,6 +20,7 @@
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkParametricEllipsoid.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
 #include "vtkPointData.h"
@@ -654,6 +655,52 @@ TEST(DiscreteSurfaceRemesher, SmoothingAimsAtEquilateralTrianglesInTheirOwnPlane
   EXPECT_GT(result.Count("EdgesInBand"), 0.85);
   EXPECT_GT(result.Count("MeanQuality"), 0.92);
   EXPECT_GT(result.Count("MinimumAngle"), 27.5);
+}
+
+TEST(DiscreteSurfaceRemesher, SwapsBringTheValencesTowardsSix)
+{
+  // An ellipsoid (radii 1, 0.5, 0.3) at h = 0.06 diagonal: where fronts
+  // meet they leave points of valence 5 and 7 side by side. Swaps that
+  // bring the four points of an edge closer to their ideal counts, with the
+  // smoothing after them, raise the share of points of valence 6 (measured
+  // before: 0.782, mean squared excess 0.218; after: 0.842, 0.158).
+  vtkNew<vtkParametricEllipsoid> shape;
+  shape->SetXRadius(1.0);
+  shape->SetYRadius(0.5);
+  shape->SetZRadius(0.3);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(shape);
+  source->SetUResolution(120);
+  source->SetVResolution(60);
+  source->GenerateTextureCoordinatesOff();
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputConnection(source->GetOutputPort());
+  remesher->SetRelativeEdgeLength(0.06);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), 2);
+  std::vector<int> valence(static_cast<std::size_t>(result.Mesh->GetNumberOfPoints()), 0);
+  vtkIdType n;
+  const vtkIdType* ids;
+  auto* polys = result.Mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      ++valence[ids[k]];
+    }
+  }
+  double six = 0.0, excess = 0.0;
+  for (int v : valence)
+  {
+    six += v == 6 ? 1.0 : 0.0;
+    excess += (v - 6) * (v - 6);
+  }
+  six /= static_cast<double>(valence.size());
+  excess /= static_cast<double>(valence.size());
+  EXPECT_GT(six, 0.82);
+  EXPECT_LT(excess, 0.19);
+  EXPECT_GT(result.Count("MeanQuality"), 0.98);
 }
 
 TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoint)
