@@ -160,7 +160,7 @@ public:
    * that bring valences closer to the ideal, moves interior points towards
    * the centre of their neighbours on the host surface and then swaps edges
    * (max-min angle); 0 keeps only the max-min swaps. Line and corner points
-   * never move. Range [0, 20]. Default 2.
+   * never move. Range [0, 20]. Default 3.
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 20);
   vtkGetMacro(SmoothingIterations, int);
@@ -416,7 +416,7 @@ private:
   double RelativeMergeTolerance = 1e-6;
   bool RepairOrientation = true;
   double MinimumAngle = 30.0;
-  int SmoothingIterations = 2;
+  int SmoothingIterations = 3;
   double DanglingLineLength = 2.0;
   double ShortLineLength = 0.2;
   double SmallPatchArea = 0.25;

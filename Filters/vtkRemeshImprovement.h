@@ -51,7 +51,7 @@ public:
   };
 
   /// Rounds of smoothing, each followed by swaps (0: swaps only).
-  int Iterations = 2;
+  int Iterations = 3;
   /// When set (one flag per point), only these points move.
   const std::vector<char>* Active = nullptr;
   /// Swaps only between triangles whose normals differ by less (degrees).

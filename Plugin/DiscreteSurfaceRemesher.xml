@@ -257,14 +257,15 @@
                          name="SmoothingIterations"
                          label="Smoothing Iterations"
                          number_of_elements="1"
-                         default_values="2"
+                         default_values="3"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="20" />
         <Documentation>Rounds of mesh improvement after the front closes:
-        each moves interior points towards the centre of their neighbours on
-        the input surface, then swaps edges to raise the smallest angles (only
-        between nearly coplanar triangles of one patch, never on a line). 0
-        keeps only the swaps. Range [0, 20]; default 2.</Documentation>
+        each swaps edges that bring valences closer to six, moves interior
+        points towards the centre of their neighbours on the input surface,
+        then swaps edges to raise the smallest angles (only between nearly
+        coplanar triangles of one patch, never on a line). 0 keeps only the
+        last swaps. Range [0, 20]; default 3.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty command="SetSizeArrayName"
                             name="SizeArrayName"

@@ -58,7 +58,7 @@ Feature recovery:
 Remeshing (without --features-only):
   --edge-length H            target edge length (absolute, > 0)
   --relative-edge-length R   target edge length as a fraction of the diagonal
-  --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 2)
+  --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 3)
   --small-patch-area A       merge ridge-bounded patches smaller than A h^2 (default 0.25; 0: keep)
   --narrow-strip-width W     one sharp edge where two lines run closer than W h along
                              a whole line, e.g. 0.1 (default 0: keep both)
@@ -109,7 +109,7 @@ struct Options
   double RelativeEdgeLength = 0.0;
   std::string Recovery = "none";
   int Threads = 0;
-  int SmoothingIterations = 2;
+  int SmoothingIterations = 3;
   bool MeasureFidelity = true;
   double SmallPatchArea = 0.25;
   double NarrowStripWidth = 0.0;

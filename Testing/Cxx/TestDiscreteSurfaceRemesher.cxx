@@ -635,8 +635,9 @@ TEST(DiscreteSurfaceRemesher, SmoothingAimsAtEquilateralTrianglesInTheirOwnPlane
   // radii: the triangles round a point tilt far from the host's tangent plane
   // there. The smoothing's ideal apex of each triangle now lies in that
   // triangle's plane; in the tangent plane it made them short across the
-  // tube (measured before: edges in band 0.821, mean quality 0.916, smallest
-  // angle 26.6; after: 0.868, 0.923, 28.7).
+  // tube (measured with three rounds of smoothing, before: edges in band
+  // 0.812, mean quality 0.918, smallest angle 26.6; after: 0.846, 0.928,
+  // 28.7; 156 triangles, so an edge is 0.4% of the band).
   vtkNew<vtkParametricTorus> shape;
   shape->SetRingRadius(1.0);
   shape->SetCrossSectionRadius(0.25);
@@ -652,8 +653,8 @@ TEST(DiscreteSurfaceRemesher, SmoothingAimsAtEquilateralTrianglesInTheirOwnPlane
   const auto result = RemeshTestChecks::Update(remesher);
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_EQ(EulerCharacteristic(result.Mesh), 0);
-  EXPECT_GT(result.Count("EdgesInBand"), 0.85);
-  EXPECT_GT(result.Count("MeanQuality"), 0.92);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.83);
+  EXPECT_GT(result.Count("MeanQuality"), 0.922);
   EXPECT_GT(result.Count("MinimumAngle"), 27.5);
 }
 
