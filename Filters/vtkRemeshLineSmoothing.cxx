@@ -55,7 +55,12 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
     return id == moving ? x : Vec(points.GetPoint(id));
   };
   // The worst sine around `p` with p at x, or -1 if a triangle turns too far.
-  auto worstAround = [&](vtkIdType p, const Vec& x)
+  // The angle at p's neighbour along the line (`fixedA`, `fixedB`) in a
+  // triangle with the segment between them does not change as p slides
+  // along a straight line: it counts only where it gets worse (a line that
+  // bends), not as it is (at a corner of an acute sector it is the
+  // sector's angle, and would otherwise hide every gain).
+  auto worstAround = [&](vtkIdType p, const Vec& x, vtkIdType fixedA, vtkIdType fixedB)
   {
     double worst = 1.0;
     const Vec old(points.GetPoint(p));
@@ -66,11 +71,29 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
       const Vec before = (corner(t, 1, p, old) - corner(t, 0, p, old))
                            .Cross(corner(t, 2, p, old) - corner(t, 0, p, old))
                            .Unit();
-      if ((b - a).Cross(c - a).Unit().Dot(before) < 0.5)
+      const Vec normal = (b - a).Cross(c - a);
+      if (normal.Unit().Dot(before) < 0.5)
       {
         return -1.0;
       }
-      worst = std::min(worst, vtkRemeshSmallestSine(a, b, c));
+      const Vec v[3] = { a, b, c };
+      const Vec o[3] = { corner(t, 0, p, old), corner(t, 1, p, old), corner(t, 2, p, old) };
+      auto sine = [](const Vec* x, int k)
+      {
+        const Vec u = x[(k + 1) % 3] - x[k], w = x[(k + 2) % 3] - x[k];
+        const double lengths = u.Norm() * w.Norm();
+        return lengths > 0.0 ? u.Cross(w).Norm() / lengths : 0.0;
+      };
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType id = triangles[3 * t + k];
+        const double here = sine(v, k);
+        if ((id == fixedA || id == fixedB) && here >= sine(o, k) - 1e-9)
+        {
+          continue;
+        }
+        worst = std::min(worst, here);
+      }
     }
     return worst;
   };
@@ -127,7 +150,8 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
         {
           continue;
         }
-        const double now = worstAround(p, Vec(points.GetPoint(p)));
+        const vtkIdType before = ids[k - 1], after = ids[k + 1];
+        const double now = worstAround(p, Vec(points.GetPoint(p)), before, after);
         if (!(now < sineLimit))
         {
           continue;
@@ -141,7 +165,7 @@ vtkIdType vtkRemeshLineSmoothing::Execute(const vtkRemeshHostSurface& host,
           std::size_t candidateSegment;
           double candidateT;
           const Vec candidate = pointAt(target, candidateSegment, candidateT);
-          const double worst = worstAround(p, candidate);
+          const double worst = worstAround(p, candidate, before, after);
           if (worst > bestWorst)
           {
             bestWorst = worst;

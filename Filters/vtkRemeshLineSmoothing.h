@@ -12,7 +12,10 @@
  * between them that no swap or inner move can open. Each inner point tries a
  * few places between its two neighbours on the line (in arc length); the
  * best is kept if it raises the smallest angle of all the triangles around
- * it, in every patch, and turns none of them by more than 60 degrees. Corners
+ * it, in every patch, and turns none of them by more than 60 degrees (the
+ * angle at a neighbour along the line, which a slide along a straight line
+ * leaves as it is, counts only where it gets worse: at the corner of an
+ * acute sector it is the sector's angle and would hide every gain). Corners
  * never move. The point's host face and barycentric coordinates follow (on
  * the host edge that holds it).
  *

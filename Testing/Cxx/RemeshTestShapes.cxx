@@ -10,6 +10,7 @@
 #include "vtkDelaunay2D.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkParametricDini.h"
 #include "vtkParametricFunctionSource.h"
@@ -416,6 +417,30 @@ vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion()
       { 6, 2, 3 },
       { 6, 3, 4 },
       { 4, 3, 0 } });
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
+  {
+    region->InsertNextValue(c == 0 ? 1 : 0);
+  }
+  square->GetCellData()->AddArray(region);
+  return square;
+}
+
+vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle)
+{
+  // 0-3 the square's corners, 4 J, 5 and 6 the wedge's far ends.
+  const double d = 3.0 * std::tan(vtkMath::RadiansFromDegrees(0.5 * angle));
+  auto square =
+    Make({ 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 0.5, 2, 0, 3.5, 2 + d, 0, 3.5, 2 - d, 0 },
+      { { 4, 6, 5 },
+        { 0, 1, 6 },
+        { 0, 6, 4 },
+        { 1, 2, 5 },
+        { 1, 5, 6 },
+        { 2, 3, 5 },
+        { 3, 4, 5 },
+        { 3, 0, 4 } });
   vtkNew<vtkIntArray> region;
   region->SetName("Region");
   for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)

@@ -113,6 +113,10 @@ vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion();
 /// With `strip` true: 1 on the sliver column below y = 0.5, 0 elsewhere: a
 /// strip `step` wide whose end is a line of that length.
 vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip);
+/// Flat square [0, 4]^2 in z = 0 (8 triangles) with an integer cell array
+/// "Region": 1 on the one face J (0.5, 2), (3.5, 2 -+ 3 tan(angle / 2)), a
+/// wedge of `angle` degrees at the corner J, 0 elsewhere.
+vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle);
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

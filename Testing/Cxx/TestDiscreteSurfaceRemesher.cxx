@@ -704,6 +704,32 @@ TEST(DiscreteSurfaceRemesher, SwapsBringTheValencesTowardsSix)
   EXPECT_GT(result.Count("MeanQuality"), 0.98);
 }
 
+TEST(DiscreteSurfaceRemesher, LinePointsSlideOutOfAnAcuteSector)
+{
+  // A region wedge of 10 or 20 degrees at the corner J: the triangle at J
+  // keeps the wedge's angle (forced), and the one after it, between the
+  // first line points, had an angle not much larger (measured 19.9 at 10
+  // degrees and h = 0.25, 24.2 at 20 degrees). Those points slide along
+  // their lines now: the angle at J, the same wherever they go, no longer
+  // hides what the slide gains for the triangle after it (28.1, 31.4).
+  for (const auto& wedge : { std::array<double, 2>{ 10.0, 0.25 },
+         std::array<double, 2>{ 20.0, 0.2 },
+         std::array<double, 2>{ 20.0, 0.3 } })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(RemeshTestShapes::SquareWithWedgeRegion(wedge[0]));
+    remesher->SetRegionArrayName("Region");
+    remesher->SetTargetEdgeLength(wedge[1]);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+    EXPECT_EQ(result.Count("SmallAngleTrianglesForced"), 1.0) << wedge[0];
+    EXPECT_NEAR(result.Count("MinimumAngle"), wedge[0], 0.5);
+    EXPECT_GT(result.Count("MinimumAngleUnforced"), 26.0) << wedge[0] << " " << wedge[1];
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoint)
 {
   // Three regions whose lines meet y = 0.5 at two corners 0.003 apart, a

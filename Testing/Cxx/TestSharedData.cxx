@@ -418,16 +418,19 @@ TEST(SharedData, ALineSlidePastAThinPartIsUndone)
 {
   // The Netgen plane at d/50 with a chord error of 0.2: where the front
   // meshes a thin part from its host faces, line points slid along their
-  // lines made 9 pairs of triangles intersect (measured before the guard);
-  // the guard puts the moves back (4 points).
-  vtkSmartPointer<vtkPolyData> input;
-  ReadSharedSurface("aero/plane_netgen.stl", input);
-  if (!input)
+  // lines made 9 pairs of triangles intersect (measured before the guard;
+  // since slides no longer count the fixed angle at a line neighbour, the
+  // points there move elsewhere and none needs undoing). The X-43 at d/50,
+  // thin everywhere, still has slides that the guard puts back (186).
+  vtkSmartPointer<vtkPolyData> plane, x43;
+  ReadSharedSurface("aero/plane_netgen.stl", plane);
+  ReadSharedSurface("aero/x43_hypervehicle.stl", x43);
+  if (!plane || !x43)
   {
     return; // skipped or failed
   }
   const RemeshTestChecks::Run result =
-    RemeshWith(input, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetChordError(0.2); });
+    RemeshWith(plane, 0.02, [](vtkDiscreteSurfaceRemesher* r) { r->SetChordError(0.2); });
   ASSERT_EQ(result.Errors, 0) << result.Message;
   vtkPolyData* mesh = result.Mesh;
   const std::vector<double> points = RemeshTestChecks::Coordinates(mesh);
@@ -440,7 +443,9 @@ TEST(SharedData, ALineSlidePastAThinPartIsUndone)
     triangles.insert(triangles.end(), { ids->GetId(0), ids->GetId(1), ids->GetId(2) });
   }
   EXPECT_EQ(vtkRemeshSelfIntersection().Execute(points, triangles).Pairs, 0);
-  EXPECT_GT(result.Count("ImprovementUndoneMoves"), 0.0);
+  const RemeshTestChecks::Run thin = RemeshWith(x43, 0.02, [](vtkDiscreteSurfaceRemesher*) {});
+  ASSERT_EQ(thin.Errors, 0) << thin.Message;
+  EXPECT_GT(thin.Count("ImprovementUndoneMoves"), 0.0);
 }
 
 TEST(SharedData, AFineScanIsNotCutOffByTheLocalRemeshersTriangleLimit)
