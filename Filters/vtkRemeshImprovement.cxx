@@ -65,6 +65,38 @@ double Quality(const double* a,
 }
 
 //------------------------------------------------------------------------------
+// The pair of triangles that swapping the edge of half-edge h1 would change:
+// false unless h1 is the first of two half-edges (opposite h2) in one patch
+// that wind the edge the other way; quad is p, q (the edge, as h1 runs),
+// r (h1's far corner) and s (h2's), r != s.
+bool SwapQuad(const std::vector<vtkIdType>& triangles,
+  const std::vector<vtkIdType>& opposite,
+  const std::vector<vtkIdType>& trianglePatch,
+  vtkIdType h1,
+  vtkIdType& h2,
+  vtkIdType quad[4])
+{
+  h2 = opposite[h1];
+  if (h2 < h1)
+  {
+    return false; // each inner edge once; boundaries, lines and junctions never
+  }
+  const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
+  if (trianglePatch[t1] != trianglePatch[t2])
+  {
+    return false;
+  }
+  const int k1 = static_cast<int>(h1 % 3), k2 = static_cast<int>(h2 % 3);
+  quad[0] = triangles[3 * t1 + k1];
+  quad[1] = triangles[3 * t1 + (k1 + 1) % 3];
+  quad[2] = triangles[3 * t1 + (k1 + 2) % 3];
+  quad[3] = triangles[3 * t2 + (k2 + 2) % 3];
+  // The two triangles must wind the edge opposite ways.
+  return triangles[3 * t2 + k2] == quad[1] && triangles[3 * t2 + (k2 + 1) % 3] == quad[0] &&
+         quad[2] != quad[3];
+}
+
+//------------------------------------------------------------------------------
 // Swaps the edge p - q of half-edges h1 (in t1 = (p, q, r)) and h2 (in
 // t2 = (q, p, s)): t1 becomes (r, p, s) and t2 (s, q, r), the outer
 // half-edges re-linked and the edge set updated.
@@ -224,33 +256,17 @@ vtkIdType vtkRemeshImprovement::Swap(Adjacency& adjacency,
     vtkIdType done = 0;
     for (vtkIdType h1 = 0; h1 < halves; ++h1)
     {
-      const vtkIdType h2 = opposite[h1];
-      if (h2 < h1)
+      vtkIdType h2, quad[4];
+      if (!SwapQuad(triangles, opposite, trianglePatch, h1, h2, quad))
       {
-        continue; // each inner edge once; boundaries, lines and junctions never
+        continue;
       }
       const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
       if (!changed[t1] && !changed[t2])
       {
         continue;
       }
-      if (trianglePatch[t1] != trianglePatch[t2])
-      {
-        continue;
-      }
-      const int k1 = static_cast<int>(h1 % 3), k2 = static_cast<int>(h2 % 3);
-      const vtkIdType p = triangles[3 * t1 + k1];
-      const vtkIdType q = triangles[3 * t1 + (k1 + 1) % 3];
-      const vtkIdType r = triangles[3 * t1 + (k1 + 2) % 3];
-      if (triangles[3 * t2 + k2] != q || triangles[3 * t2 + (k2 + 1) % 3] != p)
-      {
-        continue; // the two triangles wind the edge the same way
-      }
-      const vtkIdType s = triangles[3 * t2 + (k2 + 2) % 3];
-      if (r == s)
-      {
-        continue;
-      }
+      const vtkIdType p = quad[0], q = quad[1], r = quad[2], s = quad[3];
       const double* xp = points.GetPoint(p);
       const double* xq = points.GetPoint(q);
       const double* xr = points.GetPoint(r);
@@ -379,29 +395,13 @@ vtkIdType vtkRemeshImprovement::SwapForValence(Adjacency& adjacency,
     vtkIdType done = 0;
     for (vtkIdType h1 = 0; h1 < halves; ++h1)
     {
-      const vtkIdType h2 = opposite[h1];
-      if (h2 < h1)
-      {
-        continue; // inner edges once; lines and junctions never
-      }
-      const vtkIdType t1 = h1 / 3, t2 = h2 / 3;
-      if (trianglePatch[t1] != trianglePatch[t2])
+      vtkIdType h2, quad[4];
+      if (!SwapQuad(triangles, opposite, trianglePatch, h1, h2, quad))
       {
         continue;
       }
-      const int k1 = static_cast<int>(h1 % 3), k2 = static_cast<int>(h2 % 3);
-      const vtkIdType p = triangles[3 * t1 + k1];
-      const vtkIdType q = triangles[3 * t1 + (k1 + 1) % 3];
-      const vtkIdType r = triangles[3 * t1 + (k1 + 2) % 3];
-      if (triangles[3 * t2 + k2] != q || triangles[3 * t2 + (k2 + 1) % 3] != p)
-      {
-        continue;
-      }
-      const vtkIdType s = triangles[3 * t2 + (k2 + 2) % 3];
-      if (r == s)
-      {
-        continue;
-      }
+      const vtkIdType t1 = h1 / 3;
+      const vtkIdType p = quad[0], q = quad[1], r = quad[2], s = quad[3];
       // The sum of the squared excesses over the ideal counts falls by
       // 2 (e_p + e_q - e_r - e_s) - 4 when p - q becomes r - s.
       Fan& fp = fanOf(p, t1);

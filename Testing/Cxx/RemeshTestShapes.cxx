@@ -55,6 +55,20 @@ vtkSmartPointer<vtkPolyData> Make(const std::vector<double>& coordinates,
   result->SetPolys(polys);
   return result;
 }
+
+/// `square` with an integer cell array "Region": 1 on its first face, 0 on
+/// the others.
+vtkSmartPointer<vtkPolyData> WithRegionOnFirstFace(vtkSmartPointer<vtkPolyData> square)
+{
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
+  {
+    region->InsertNextValue(c == 0 ? 1 : 0);
+  }
+  square->GetCellData()->AddArray(region);
+  return square;
+}
 }
 
 namespace RemeshTestShapes
@@ -417,14 +431,7 @@ vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion()
       { 6, 2, 3 },
       { 6, 3, 4 },
       { 4, 3, 0 } });
-  vtkNew<vtkIntArray> region;
-  region->SetName("Region");
-  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
-  {
-    region->InsertNextValue(c == 0 ? 1 : 0);
-  }
-  square->GetCellData()->AddArray(region);
-  return square;
+  return WithRegionOnFirstFace(square);
 }
 
 vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle)
@@ -441,14 +448,7 @@ vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle)
         { 2, 3, 5 },
         { 3, 4, 5 },
         { 3, 0, 4 } });
-  vtkNew<vtkIntArray> region;
-  region->SetName("Region");
-  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
-  {
-    region->InsertNextValue(c == 0 ? 1 : 0);
-  }
-  square->GetCellData()->AddArray(region);
-  return square;
+  return WithRegionOnFirstFace(square);
 }
 
 vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip)

@@ -65,6 +65,18 @@ vtkSmartPointer<vtkDiscreteSurfaceRemesher> AdaptiveRemesher(vtkPolyData* input,
 }
 
 // V - E + F of a triangulation.
+/// The triangles of a parametric surface at u x v resolution.
+vtkSmartPointer<vtkPolyData> Parametric(vtkParametricFunction* function, int u, int v)
+{
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(function);
+  source->SetUResolution(u);
+  source->SetVResolution(v);
+  source->GenerateTextureCoordinatesOff();
+  source->Update();
+  return source->GetOutput();
+}
+
 long EulerCharacteristic(vtkPolyData* mesh)
 {
   std::set<std::pair<vtkIdType, vtkIdType>> edges;
@@ -641,14 +653,8 @@ TEST(DiscreteSurfaceRemesher, SmoothingAimsAtEquilateralTrianglesInTheirOwnPlane
   vtkNew<vtkParametricTorus> shape;
   shape->SetRingRadius(1.0);
   shape->SetCrossSectionRadius(0.25);
-  vtkNew<vtkParametricFunctionSource> source;
-  source->SetParametricFunction(shape);
-  source->SetUResolution(128);
-  source->SetVResolution(48);
-  source->GenerateTextureCoordinatesOff();
-  source->Update();
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputConnection(source->GetOutputPort());
+  remesher->SetInputData(Parametric(shape, 128, 48));
   remesher->SetRelativeEdgeLength(0.12);
   const auto result = RemeshTestChecks::Update(remesher);
   ASSERT_EQ(result.Errors, 0) << result.Message;
@@ -669,13 +675,8 @@ TEST(DiscreteSurfaceRemesher, SwapsBringTheValencesTowardsSix)
   shape->SetXRadius(1.0);
   shape->SetYRadius(0.5);
   shape->SetZRadius(0.3);
-  vtkNew<vtkParametricFunctionSource> source;
-  source->SetParametricFunction(shape);
-  source->SetUResolution(120);
-  source->SetVResolution(60);
-  source->GenerateTextureCoordinatesOff();
   vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputConnection(source->GetOutputPort());
+  remesher->SetInputData(Parametric(shape, 120, 60));
   remesher->SetRelativeEdgeLength(0.06);
   const auto result = RemeshTestChecks::Update(remesher);
   ASSERT_EQ(result.Errors, 0) << result.Message;
