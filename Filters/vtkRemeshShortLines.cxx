@@ -49,6 +49,15 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
       }
     }
   }
+  std::vector<double> patchArea(patches.Loops.size(), 0.0);
+  for (vtkIdType f = 0; f < host.GetNumberOfFaces(); ++f)
+  {
+    const vtkIdType patch = patches.FacePatch[f];
+    if (patch >= 0 && static_cast<std::size_t>(patch) < patchArea.size())
+    {
+      patchArea[patch] += host.FaceAreas[f];
+    }
+  }
   std::map<vtkIdType, std::vector<vtkIdType>> linesAt;
   vtkRemeshEdgeSet segments;
   for (std::size_t l = 0; l < numberOfLines; ++l)
@@ -153,6 +162,24 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     return count;
   };
 
+  // Loops whose every side is met by its reverse: nothing is left between
+  // them (two one-segment lines that now join the same two points).
+  auto cancels = [](const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops)
+  {
+    std::vector<std::pair<vtkIdType, vtkIdType>> forward, backward;
+    for (const auto& loop : loops)
+    {
+      for (const auto& side : loop)
+      {
+        forward.emplace_back(side[0], side[1]);
+        backward.emplace_back(side[1], side[0]);
+      }
+    }
+    std::sort(forward.begin(), forward.end());
+    std::sort(backward.begin(), backward.end());
+    return !forward.empty() && forward == backward;
+  };
+
   // The smallest angle between the sides into and out of `at` along the
   // loops (180 where the loops do not pass there).
   auto narrowest = [&](
@@ -215,8 +242,33 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     {
       continue;
     }
+    // The patches round the other corner; a sliver between the short line
+    // and two one-segment lines from one corner to its two ends vanishes
+    // (its loop cancels) if the short line is under Length / 2 and the
+    // sliver's area under Length^2 (the corner that goes, an end of the
+    // sliver's short side, then stays within Length / 2 of the mesh).
+    std::vector<vtkIdType> around;
+    for (vtkIdType m : linesAt[other])
+    {
+      around.insert(around.end(), linePatches[m].begin(), linePatches[m].end());
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    std::vector<vtkIdType> vanishing;
+    for (vtkIdType patch : around)
+    {
+      if (candidate.first < 0.5 * this->Length && patches.Loops[patch].size() == 1 &&
+          patchArea[patch] < this->Length * this->Length && cancels(sidesOf(patch, from, to, l)))
+      {
+        vanishing.push_back(patch);
+      }
+    }
+    auto bounds = [&](vtkIdType m, vtkIdType patch) {
+      return std::find(linePatches[m].begin(), linePatches[m].end(), patch) != linePatches[m].end();
+    };
     // No segment of another line may come to join `to` to a point that a
-    // segment already joins it to.
+    // segment already joins it to, but for the two sides of a vanishing
+    // patch.
     bool fit = true;
     for (vtkIdType m : linesAt[other])
     {
@@ -230,23 +282,41 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
         if (ids[i] == from || ids[i + 1] == from)
         {
           const vtkIdType far = ids[i] == from ? ids[i + 1] : ids[i];
-          fit = far != to && !segments.Contains(EdgeKey(to, far));
+          bool shared = false;
+          for (vtkIdType patch : vanishing)
+          {
+            for (vtkIdType n : linesAt[keep])
+            {
+              const auto& nIds = lines.Points[n];
+              shared =
+                shared || (n != l && bounds(m, patch) && bounds(n, patch) && nIds.size() == 2 &&
+                            ids.size() == 2 && EdgeKey(nIds[0], nIds[1]) == EdgeKey(to, far));
+            }
+          }
+          fit = far != to && (shared || !segments.Contains(EdgeKey(to, far)));
         }
       }
     }
-    // Every patch round the other corner keeps a front.
-    std::vector<vtkIdType> around;
-    for (vtkIdType m : linesAt[other])
-    {
-      around.insert(around.end(), linePatches[m].begin(), linePatches[m].end());
-    }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
+    // Every other patch round the other corner keeps a front.
     for (std::size_t i = 0; fit && i < around.size(); ++i)
     {
       fit = static_cast<std::size_t>(around[i]) >= this->Keep.size() || !this->Keep[around[i]];
+      if (std::find(vanishing.begin(), vanishing.end(), around[i]) != vanishing.end())
+      {
+        continue;
+      }
       const auto before = sidesOf(around[i], -1, -1, -1);
-      const auto after = sidesOf(around[i], from, to, l);
+      auto after = sidesOf(around[i], from, to, l);
+      // A loop round the vanishing patch (an island of it) closes into a
+      // slit, as an inner line's two sides.
+      if (!vanishing.empty())
+      {
+        after.erase(std::remove_if(after.begin(),
+                      after.end(),
+                      [&](const std::vector<std::array<vtkIdType, 2>>& loop)
+                      { return loop.size() == 2 && cancels({ loop }); }),
+          after.end());
+      }
       for (const auto& loop : after)
       {
         fit = fit && loop.size() >= 3;
@@ -287,6 +357,12 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     }
     lines.Points[l] = { to };
     lines.CornerPoint[other] = to;
+    for (vtkIdType patch : vanishing)
+    {
+      lines.VanishedPatches.resize(patches.Loops.size(), 0);
+      lines.VanishedPatches[patch] = 1;
+      ++result.Vanished;
+    }
     merged[keep] = merged[other] = 1;
     result.Lines[l] = 1;
     for (vtkIdType patch : around)

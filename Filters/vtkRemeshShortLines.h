@@ -19,7 +19,13 @@
  * to itself or repeat another side, come to a point twice, or turn there by
  * less than MinimumLoopAngle (the end of a strip narrower than the line),
  * or when two lines would share a segment: patches and the conforming
- * boundary stay as they were. Where the front or the local remesher still
+ * boundary stay as they were. One exception: a sliver patch of one loop,
+ * of area below Length^2, whose loop is a line shorter than Length / 2 and two
+ * one-segment lines from one corner to its two ends (a CAD sliver face
+ * where a thin part meets a body) vanishes: its two lines come to share one
+ * segment, the patch has no triangle (VanishedPatches of the line points),
+ * and a patch that had it as an island is meshed across the slit that its
+ * loop round it becomes. Where the front or the local remesher still
  * cannot mesh a patch with a merged corner, or only with a flawed mesh, the
  * remesher meshes again with that patch's lines kept (Keep). Each corner takes
  * part in one collapse at most, so no chain of them drifts further than
@@ -50,6 +56,7 @@ public:
   struct Result
   {
     vtkIdType Collapsed = 0;
+    vtkIdType Vanished = 0;    ///< sliver patches left with no triangle
     std::vector<char> Lines;   ///< per line: collapsed
     std::vector<char> Patches; ///< per patch: has a merged corner on its loops
   };

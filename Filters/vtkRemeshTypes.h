@@ -222,6 +222,10 @@ struct vtkRemeshLinePoints
   std::vector<vtkIdType> PinchCorners;
   /// Chords split because they and their host path enclosed another point.
   vtkIdType SplitChords = 0;
+  /// Per patch (or empty): 1 where merged corners left its loops with every
+  /// side met by its reverse (a sliver face between two one-segment lines
+  /// and a short one): it has no triangle, its two lines share one segment.
+  std::vector<char> VanishedPatches;
 };
 
 #endif

@@ -743,6 +743,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "split_line_chords", count("LineSplitChords"));
       report.Set("mesh", "collapsed_short_lines", count("CollapsedShortLines"));
+      report.Set("mesh", "vanished_sliver_patches", count("VanishedSliverPatches"));
       report.Set("mesh", "short_line_retries", count("ShortLineRetries"));
       report.Set("mesh", "dropped_inner_lines", count("DroppedInnerLines"));
       report.Set("mesh", "intersecting_patch_meshes", count("IntersectingPatchMeshes"));

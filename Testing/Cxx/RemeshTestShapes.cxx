@@ -451,6 +451,21 @@ vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle)
   return WithRegionOnFirstFace(square);
 }
 
+vtkSmartPointer<vtkPolyData> SquareWithSliverRegion()
+{
+  // 0-3 the square's corners, 4 C, 5 A, 6 B.
+  return WithRegionOnFirstFace(
+    Make({ 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 2.5, 2, 0, 3, 2, 0, 3, 2.01, 0 },
+      { { 4, 5, 6 },
+        { 0, 1, 5 },
+        { 0, 5, 4 },
+        { 1, 2, 6 },
+        { 1, 6, 5 },
+        { 2, 3, 6 },
+        { 3, 4, 6 },
+        { 3, 0, 4 } }));
+}
+
 vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip)
 {
   std::vector<double> xs, ys;

@@ -117,6 +117,11 @@ vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip);
 /// "Region": 1 on the one face J (0.5, 2), (3.5, 2 -+ 3 tan(angle / 2)), a
 /// wedge of `angle` degrees at the corner J, 0 elsewhere.
 vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle);
+/// Flat square [0, 4]^2 in z = 0 (8 triangles) with an integer cell array
+/// "Region": 1 on the one sliver face C (2.5, 2), A (3, 2), B (3, 2.01), 0
+/// elsewhere: an island of the region 0.01 wide at A - B, its two long
+/// sides 0.5 long, as a CAD sliver face between two others.
+vtkSmartPointer<vtkPolyData> SquareWithSliverRegion();
 /// Moebius strip of radius 1 and width 0.5 (48 x 4 quads split into
 /// triangles): no orientation makes every edge's two faces agree.
 vtkSmartPointer<vtkPolyData> MoebiusStrip();

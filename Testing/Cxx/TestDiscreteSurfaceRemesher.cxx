@@ -731,6 +731,37 @@ TEST(DiscreteSurfaceRemesher, LinePointsSlideOutOfAnAcuteSector)
   }
 }
 
+TEST(DiscreteSurfaceRemesher, ASliverPatchAtAShortLineVanishes)
+{
+  // A region sliver 0.01 wide at its short side A - B and 0.5 long, at h =
+  // 0.4 to 0.6: the short line's merge used to be refused (the sliver's
+  // loop would keep two sides), and its needles had 1.1 degrees. Now the
+  // sliver vanishes: its two long lines share one segment, across which
+  // the square's region is meshed as across an inner line.
+  for (double h : { 0.4, 0.5, 0.6 })
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(RemeshTestShapes::SquareWithSliverRegion());
+    remesher->SetRegionArrayName("Region");
+    remesher->SetTargetEdgeLength(h);
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+    EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+    EXPECT_EQ(result.Count("CollapsedShortLines"), 1.0) << h;
+    EXPECT_EQ(result.Count("VanishedSliverPatches"), 1.0) << h;
+    EXPECT_EQ(result.Count("ShortLineRetries"), 0.0) << h;
+    EXPECT_GT(result.Count("MinimumAngle"), 30.0) << h;
+    auto* region = result.Mesh->GetCellData()->GetArray("Region");
+    ASSERT_NE(region, nullptr);
+    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+    {
+      EXPECT_EQ(region->GetTuple1(c), 0.0);
+    }
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoint)
 {
   // Three regions whose lines meet y = 0.5 at two corners 0.003 apart, a
