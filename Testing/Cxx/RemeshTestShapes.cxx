@@ -69,6 +69,44 @@ vtkSmartPointer<vtkPolyData> WithRegionOnFirstFace(vtkSmartPointer<vtkPolyData> 
   square->GetCellData()->AddArray(region);
   return square;
 }
+
+/// The flat square [0, 4]^2 in z = 0 round the triangle (apex, lower,
+/// upper), counterclockwise, in 8 faces, with "Region" 1 on the triangle.
+vtkSmartPointer<vtkPolyData> SquareAroundTriangle(const std::array<double, 2>& apex,
+  const std::array<double, 2>& lower,
+  const std::array<double, 2>& upper)
+{
+  // 0-3 the square's corners, 4 the apex, 5 the lower and 6 the upper end.
+  return WithRegionOnFirstFace(Make({ 0,
+                                      0,
+                                      0,
+                                      4,
+                                      0,
+                                      0,
+                                      4,
+                                      4,
+                                      0,
+                                      0,
+                                      4,
+                                      0,
+                                      apex[0],
+                                      apex[1],
+                                      0,
+                                      lower[0],
+                                      lower[1],
+                                      0,
+                                      upper[0],
+                                      upper[1],
+                                      0 },
+    { { 4, 5, 6 },
+      { 0, 1, 5 },
+      { 0, 5, 4 },
+      { 1, 2, 6 },
+      { 1, 6, 5 },
+      { 2, 3, 6 },
+      { 3, 4, 6 },
+      { 3, 0, 4 } }));
+}
 }
 
 namespace RemeshTestShapes
@@ -436,34 +474,13 @@ vtkSmartPointer<vtkPolyData> SquareWithObtuseRegion()
 
 vtkSmartPointer<vtkPolyData> SquareWithWedgeRegion(double angle)
 {
-  // 0-3 the square's corners, 4 J, 5 and 6 the wedge's far ends.
   const double d = 3.0 * std::tan(vtkMath::RadiansFromDegrees(0.5 * angle));
-  auto square =
-    Make({ 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 0.5, 2, 0, 3.5, 2 + d, 0, 3.5, 2 - d, 0 },
-      { { 4, 6, 5 },
-        { 0, 1, 6 },
-        { 0, 6, 4 },
-        { 1, 2, 5 },
-        { 1, 5, 6 },
-        { 2, 3, 5 },
-        { 3, 4, 5 },
-        { 3, 0, 4 } });
-  return WithRegionOnFirstFace(square);
+  return SquareAroundTriangle({ 0.5, 2.0 }, { 3.5, 2.0 - d }, { 3.5, 2.0 + d });
 }
 
 vtkSmartPointer<vtkPolyData> SquareWithSliverRegion()
 {
-  // 0-3 the square's corners, 4 C, 5 A, 6 B.
-  return WithRegionOnFirstFace(
-    Make({ 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 2.5, 2, 0, 3, 2, 0, 3, 2.01, 0 },
-      { { 4, 5, 6 },
-        { 0, 1, 5 },
-        { 0, 5, 4 },
-        { 1, 2, 6 },
-        { 1, 6, 5 },
-        { 2, 3, 6 },
-        { 3, 4, 6 },
-        { 3, 0, 4 } }));
+  return SquareAroundTriangle({ 2.5, 2.0 }, { 3.0, 2.0 }, { 3.0, 2.01 });
 }
 
 vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip)
