@@ -61,49 +61,6 @@ std::vector<long> PatchEulerCharacteristics(const vtkRemeshHostSurface& host,
 
 // The discretised boundary of a patch as directed sides, patch on the left,
 // less the lines in `leftOut` (ascending).
-// The loops of a patch round a patch that vanished when its short line's
-// corners merged: every discretised side meets its reverse, and a line of
-// the loop bounds the vanished patch (an inner line alone in its loop is
-// not a hole of the host patch and does not count).
-long SlitLoops(const vtkRemeshFeatures& features,
-  const vtkRemeshPatches& patches,
-  const vtkRemeshLinePoints& linePoints,
-  vtkIdType patch)
-{
-  long slits = 0;
-  for (const auto& loop : patches.Loops[patch])
-  {
-    std::vector<std::pair<vtkIdType, vtkIdType>> forward;
-    bool besideVanished = false;
-    for (const auto& use : loop)
-    {
-      for (vtkIdType other : features.Lines[use.Line].Patches)
-      {
-        besideVanished =
-          besideVanished || (static_cast<std::size_t>(other) < linePoints.VanishedPatches.size() &&
-                              linePoints.VanishedPatches[other]);
-      }
-      const auto& ids = linePoints.Points[use.Line];
-      for (std::size_t i = 0; i + 1 < ids.size(); ++i)
-      {
-        forward.emplace_back(std::min(ids[i], ids[i + 1]), std::max(ids[i], ids[i + 1]));
-      }
-    }
-    if (!besideVanished)
-    {
-      continue;
-    }
-    std::sort(forward.begin(), forward.end());
-    bool paired = !forward.empty() && forward.size() % 2 == 0;
-    for (std::size_t i = 0; paired && i < forward.size(); i += 2)
-    {
-      paired = forward[i] == forward[i + 1];
-    }
-    slits += paired ? 1 : 0;
-  }
-  return slits;
-}
-
 std::vector<std::array<vtkIdType, 2>> PatchFront(const vtkRemeshPatches& patches,
   const vtkRemeshLinePoints& linePoints,
   vtkIdType patch,
@@ -325,11 +282,11 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   {
     return {}; // a sliver whose merged corners left nothing to mesh
   }
-  if (!linePoints.VanishedPatches.empty())
+  if (static_cast<std::size_t>(patch) < linePoints.SlitLoops.size())
   {
     // A loop round a vanished island is a slit now: the patch is meshed
     // across it, and has one hole fewer.
-    euler += SlitLoops(features, patches, linePoints, patch);
+    euler += linePoints.SlitLoops[patch];
   }
   const std::vector<std::array<vtkIdType, 2>> front = PatchFront(patches, linePoints, patch);
   // The edges of this patch's own lines, inner lines given up included: of

@@ -15,6 +15,27 @@
 namespace
 {
 constexpr auto EdgeKey = &vtkRemeshEdgeSet::UndirectedKey;
+
+// How many sides of `loops` have the key of a side before them (sorted).
+template<typename Key>
+vtkIdType Repeats(const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops, Key key)
+{
+  std::vector<std::uint64_t> keys;
+  for (const auto& loop : loops)
+  {
+    for (const auto& side : loop)
+    {
+      keys.push_back(key(side));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  vtkIdType count = 0;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+  {
+    count += keys[i] == keys[i + 1] ? 1 : 0;
+  }
+  return count;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -124,42 +145,16 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
   // edges come twice).
   auto repeated = [](const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops)
   {
-    std::vector<std::uint64_t> keys;
-    for (const auto& loop : loops)
-    {
-      for (const auto& side : loop)
-      {
-        keys.push_back(EdgeKey(side[0], side[1]));
-      }
-    }
-    std::sort(keys.begin(), keys.end());
-    vtkIdType count = 0;
-    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
-    {
-      count += keys[i] == keys[i + 1] ? 1 : 0;
-    }
-    return count;
+    return Repeats(
+      loops, [](const std::array<vtkIdType, 2>& side) { return EdgeKey(side[0], side[1]); });
   };
 
   // Points met more than once along a patch's loops (two loops that touch,
   // a loop that comes back to a point): the front would see a pinch.
   auto pinched = [](const std::vector<std::vector<std::array<vtkIdType, 2>>>& loops)
   {
-    std::vector<vtkIdType> starts;
-    for (const auto& loop : loops)
-    {
-      for (const auto& side : loop)
-      {
-        starts.push_back(side[0]);
-      }
-    }
-    std::sort(starts.begin(), starts.end());
-    vtkIdType count = 0;
-    for (std::size_t i = 0; i + 1 < starts.size(); ++i)
-    {
-      count += starts[i] == starts[i + 1] ? 1 : 0;
-    }
-    return count;
+    return Repeats(loops,
+      [](const std::array<vtkIdType, 2>& side) { return static_cast<std::uint64_t>(side[0]); });
   };
 
   // Loops whose every side is met by its reverse: nothing is left between
@@ -298,6 +293,7 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
       }
     }
     // Every other patch round the other corner keeps a front.
+    std::vector<std::pair<vtkIdType, int>> slits; // per patch: loops that close
     for (std::size_t i = 0; fit && i < around.size(); ++i)
     {
       fit = static_cast<std::size_t>(around[i]) >= this->Keep.size() || !this->Keep[around[i]];
@@ -311,11 +307,16 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
       // slit, as an inner line's two sides.
       if (!vanishing.empty())
       {
+        const std::size_t loops = after.size();
         after.erase(std::remove_if(after.begin(),
                       after.end(),
                       [&](const std::vector<std::array<vtkIdType, 2>>& loop)
                       { return loop.size() == 2 && cancels({ loop }); }),
           after.end());
+        if (after.size() < loops)
+        {
+          slits.emplace_back(around[i], static_cast<int>(loops - after.size()));
+        }
       }
       for (const auto& loop : after)
       {
@@ -362,6 +363,11 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
       lines.VanishedPatches.resize(patches.Loops.size(), 0);
       lines.VanishedPatches[patch] = 1;
       ++result.Vanished;
+    }
+    for (const auto& slit : slits)
+    {
+      lines.SlitLoops.resize(patches.Loops.size(), 0);
+      lines.SlitLoops[slit.first] += slit.second;
     }
     merged[keep] = merged[other] = 1;
     result.Lines[l] = 1;

@@ -25,8 +25,8 @@
  * where a thin part meets a body) vanishes: its two lines come to share one
  * segment, the patch has no triangle (VanishedPatches of the line points),
  * and a patch that had it as an island is meshed across the slit that its
- * loop round it becomes. Where the front or the local remesher still
- * cannot mesh a patch with a merged corner, or only with a flawed mesh, the
+ * loop round it becomes (SlitLoops of the line points: one hole fewer). Where the front or the
+ * local remesher still cannot mesh a patch with a merged corner, or only with a flawed mesh, the
  * remesher meshes again with that patch's lines kept (Keep). Each corner takes
  * part in one collapse at most, so no chain of them drifts further than
  * Length. Closed lines are left alone; an internal line (inside one patch,

@@ -226,6 +226,9 @@ struct vtkRemeshLinePoints
   /// side met by its reverse (a sliver face between two one-segment lines
   /// and a short one): it has no triangle, its two lines share one segment.
   std::vector<char> VanishedPatches;
+  /// Per patch (or empty): its loops round a vanished island, now slits
+  /// that the patch is meshed across (one hole fewer each).
+  std::vector<int> SlitLoops;
 };
 
 #endif
