@@ -313,6 +313,14 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     this->TargetEdgeLength > 0.0 ? this->TargetEdgeLength : this->RelativeEdgeLength * diagonal;
   size.MinimumSize = this->MinimumEdgeLength;
   size.MaximumSize = this->MaximumEdgeLength > 0.0 ? this->MaximumEdgeLength : VTK_DOUBLE_MAX;
+  if (this->MinimumEdgeLength > 0.0 && this->MaximumEdgeLength > 0.0 &&
+      this->MinimumEdgeLength > this->MaximumEdgeLength)
+  {
+    vtkErrorMacro("Cannot remesh: the minimum edge length "
+                  << this->MinimumEdgeLength << " exceeds the maximum " << this->MaximumEdgeLength
+                  << ".");
+    return 0;
+  }
   const double h = size.Size(nullptr);
   if (!(h > 0.0) || !std::isfinite(h))
   {
@@ -323,6 +331,9 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   // Features smaller than the mesh can show: a ridge beside another line
   // closer than the mesh can separate them, islands of a patch smaller than
   // a few triangles of the new mesh, and short dangling ridges.
+  // With a CornerTurnLength, a corner turns over that fraction of h, not
+  // only at its vertex: the jags of a scan's boundary are no corners then.
+  const vtkIdType jaggedCorners = stages.MeasureTurnsOver(this->CornerTurnLength * h);
   const vtkIdType narrowStripRidges = stages.SuppressNarrowStrips(this->NarrowStripWidth * h);
   const vtkIdType suppressedRidges =
     this->SmallPatchArea > 0.0 ? stages.SuppressSmallPatches(this->SmallPatchArea * h * h) : 0;
@@ -740,6 +751,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "DroppedDanglingLines", static_cast<double>(frontCounts.DroppedDanglingLines) },
     { "LineSplitChords", static_cast<double>(linePoints.SplitChords) },
     { "CollapsedShortLines", static_cast<double>(collapsed.Collapsed) },
+    { "DroppedJaggedCorners", static_cast<double>(jaggedCorners) },
     { "VanishedSliverPatches", static_cast<double>(collapsed.Vanished) },
     { "ShortLineRetries", static_cast<double>(shortLineRetries) },
     { "DroppedInnerLines", static_cast<double>(frontCounts.DroppedInnerLines) },
@@ -800,6 +812,7 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "CornerTurnLength: " << this->CornerTurnLength << "\n";
   os << indent << "DetectRidges: " << (this->DetectRidges ? "On" : "Off") << "\n";
   os << indent << "MergePoints: " << (this->MergePoints ? "On" : "Off") << "\n";
   os << indent << "RelativeMergeTolerance: " << this->RelativeMergeTolerance << "\n";

@@ -184,12 +184,27 @@ public:
    * length (where a CAD sliver face meets two others, where two ridges almost
    * meet at one point) give up their one segment: their two corners become one
    * point of the new mesh, so that no needle sits on the segment. Every input
-   * point of such a line stays within this distance of the merged corner. A
+   * point of such a line stays within this distance of the merged corner,
+   * also where two short lines in a row merge into one point. A
    * collapse that would change a patch's boundary loops is refused. 0 keeps
    * every line. Range [0, 0.5]. Default 0.2.
    */
   vtkSetClampMacro(ShortLineLength, double, 0.0, 0.5);
   vtkGetMacro(ShortLineLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * The length, as a fraction of the target edge length, over which a line
+   * must turn by more than CornerAngle at a point for that point to be a
+   * corner (besides turning so at the point itself): the points of a
+   * jagged boundary, as a scan's holes have, turn at every vertex and
+   * hardly at all over a quarter of h, and as corners their lines keep
+   * segments far shorter than h. 0 measures the turn at the point only.
+   * Range [0, 1]. Default 0 (0.25 is a good value for scans).
+   */
+  vtkSetClampMacro(CornerTurnLength, double, 0.0, 1.0);
+  vtkGetMacro(CornerTurnLength, double);
   ///@}
 
   ///@{
@@ -419,6 +434,7 @@ private:
   int SmoothingIterations = 3;
   double DanglingLineLength = 2.0;
   double ShortLineLength = 0.2;
+  double CornerTurnLength = 0.0;
   double SmallPatchArea = 0.25;
   double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;

@@ -277,6 +277,52 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
   auto otherEnd = [&](vtkIdType edge, vtkIdType vertex)
   { return host.Edges[edge][0] == vertex ? host.Edges[edge][1] : host.Edges[edge][0]; };
 
+  // The point TurnScale along the chain of feature edges from v over
+  // `edge` (not past a vertex of fewer or more than two feature edges, of
+  // another kind, or back at v; the farthest point reached there).
+  auto alongChain = [&](vtkIdType v, vtkIdType edge) -> vtkIdType
+  {
+    const vtkRemeshEdgeKind kind = features.EdgeKinds[edge];
+    vtkIdType vertex = v;
+    double arc = 0.0;
+    for (;;)
+    {
+      const vtkIdType next = otherEnd(edge, vertex);
+      arc += std::sqrt(vtkMath::Distance2BetweenPoints(host.GetPoint(vertex), host.GetPoint(next)));
+      vertex = next;
+      if (arc >= this->TurnScale || vertex == v || vertexEdges.GetRowSize(vertex) != 2)
+      {
+        return vertex;
+      }
+      const vtkIdType* pair = vertexEdges.GetRow(vertex);
+      edge = pair[0] == edge ? pair[1] : pair[0];
+      if (features.EdgeKinds[edge] != kind)
+      {
+        return vertex;
+      }
+    }
+  };
+  // Whether the chain through v turns by more than the corner angle between
+  // the points TurnScale back and ahead: a jagged scan boundary turns at
+  // every vertex and hardly at all over a fraction of the mesh size.
+  auto TurnsAtScale = [&](vtkIdType v, const vtkIdType* edges, double cosine)
+  {
+    const vtkIdType back = alongChain(v, edges[0]);
+    const vtkIdType ahead = alongChain(v, edges[1]);
+    if (back == ahead || back == v || ahead == v)
+    {
+      return true; // a loop shorter than twice the scale: keep what turns
+    }
+    const double* p = host.GetPoint(v);
+    const double* a = host.GetPoint(back);
+    const double* b = host.GetPoint(ahead);
+    double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
+    double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
+    vtkMath::Normalize(incoming);
+    vtkMath::Normalize(outgoing);
+    return vtkMath::Dot(incoming, outgoing) < cosine;
+  };
+
   // 3. Corners.
   features.CornerReasons.assign(numberOfPoints, vtkRemeshCornerNone);
   const double cosineCornerAngle =
@@ -309,7 +355,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
       double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
       vtkMath::Normalize(incoming);
       vtkMath::Normalize(outgoing);
-      if (vtkMath::Dot(incoming, outgoing) < cosineCornerAngle)
+      if (vtkMath::Dot(incoming, outgoing) < cosineCornerAngle &&
+          (!(this->TurnScale > 0.0) || TurnsAtScale(v, edges, cosineCornerAngle)))
       {
         reasons |= vtkRemeshCornerTurn;
       }

@@ -37,6 +37,11 @@ public:
   double FeatureAngle = 30.0;
   /// Turn (degrees) between the two line edges at a vertex above which it is a corner.
   double CornerAngle = 45.0;
+  /// Length over which a turn is measured too (0: at the vertex only): a
+  /// vertex that turns by more than CornerAngle is a corner only if the
+  /// chain of feature edges through it also turns by more between its
+  /// points TurnScale back and ahead.
+  double TurnScale = 0.0;
   /// Optional region label per host face; edges between different labels are lines.
   std::vector<int> FaceRegions;
   /// Optional user feature edges as host vertex pairs.

@@ -163,6 +163,7 @@ vtkRemeshFeatures vtkRemeshFeatureStages::DetectFeatures(const std::vector<char>
   vtkRemeshFeatureDetection detection;
   detection.FeatureAngle = this->FeatureAngle;
   detection.CornerAngle = this->CornerAngle;
+  detection.TurnScale = this->TurnScale;
   detection.DetectRidges = this->DetectRidges;
   detection.FaceRegions = this->FaceRegions;
   detection.UserEdges = this->UserEdges;
@@ -260,6 +261,20 @@ vtkIdType vtkRemeshFeatureStages::SuppressNarrowStrips(double width)
     }
   }
   return this->Suppress(edges);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkRemeshFeatureStages::MeasureTurnsOver(double length)
+{
+  if (!(length > 0.0))
+  {
+    return 0;
+  }
+  const vtkIdType before = this->Features.NumberOfCorners;
+  this->TurnScale = length;
+  this->Features = this->DetectFeatures(this->Suppressed);
+  this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
+  return before - this->Features.NumberOfCorners;
 }
 
 //------------------------------------------------------------------------------

@@ -87,6 +87,12 @@ public:
   /// found again. Returns the ridge edges dropped.
   vtkIdType SuppressNarrowStrips(double width);
 
+  /// Corners where a line turns by more than the corner angle at a vertex
+  /// but not between its points `length` back and ahead (the jags of a scan's
+  /// boundary) are no longer corners: the lines through them join. Returns
+  /// how many corners that drops.
+  vtkIdType MeasureTurnsOver(double length);
+
   /// Reports `fraction` as the progress of `filter`; true if it is to abort
   /// (CheckAbort from VTK 9.3 on, AbortExecute before). Both public filters
   /// report their progress through this.
@@ -114,6 +120,7 @@ private:
   std::vector<std::array<vtkIdType, 2>> UserEdges;
   // Ridge edges that are no longer features (per host edge; empty: none).
   std::vector<char> Suppressed;
+  double TurnScale = 0.0; // see MeasureTurnsOver
 };
 
 #endif

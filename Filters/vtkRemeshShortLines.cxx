@@ -5,6 +5,8 @@
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostSurface.h"
 
+#include "vtkMath.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -208,21 +210,24 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     return smallest;
   };
 
-  std::vector<char> merged(static_cast<std::size_t>(host.GetNumberOfPoints()), 0);
+  // Per host corner: the corner whose point it now is (itself if none).
+  std::vector<vtkIdType> mergedInto(static_cast<std::size_t>(host.GetNumberOfPoints()), -1);
+  std::vector<char> merged(mergedInto.size(), 0);
+  auto survivor = [&](vtkIdType v) { return mergedInto[v] >= 0 ? mergedInto[v] : v; };
   for (const auto& candidate : candidates)
   {
     const vtkIdType l = candidate.second;
     const vtkRemeshLine& line = features.Lines[l];
-    vtkIdType keep = line.Vertices.front(), other = line.Vertices.back();
-    if (merged[keep] || merged[other])
+    vtkIdType keep = survivor(line.Vertices.front()), other = survivor(line.Vertices.back());
+    if (merged[keep] && merged[other])
     {
       continue;
     }
     // The corner on more lines stays (a junction rather than a turn); a
-    // non-manifold corner always does.
+    // non-manifold corner always does, and so does a merged point.
     const auto reasons = [&](vtkIdType v) { return features.CornerReasons[v]; };
-    const bool keepPinch = (reasons(keep) & vtkRemeshCornerNonManifold) != 0;
-    const bool otherPinch = (reasons(other) & vtkRemeshCornerNonManifold) != 0;
+    const bool keepPinch = (reasons(keep) & vtkRemeshCornerNonManifold) != 0 || merged[keep];
+    const bool otherPinch = (reasons(other) & vtkRemeshCornerNonManifold) != 0 || merged[other];
     if (keepPinch && otherPinch)
     {
       continue;
@@ -234,6 +239,17 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
     const vtkIdType to = lines.CornerPoint[keep];
     const vtkIdType from = lines.CornerPoint[other];
     if (to < 0 || from < 0 || to == from)
+    {
+      continue;
+    }
+    // Where the line ends at a corner merged before, its other corner comes
+    // to that merged point: the line's input points must stay within
+    // Length of it.
+    const vtkIdType near =
+      line.Vertices.front() == other ? line.Vertices.back() : line.Vertices.front();
+    if (near != keep && candidate.first + std::sqrt(vtkMath::Distance2BetweenPoints(
+                                            host.GetPoint(near), points.GetPoint(to))) >=
+                          this->Length)
     {
       continue;
     }
@@ -370,6 +386,7 @@ vtkRemeshShortLines::Result vtkRemeshShortLines::Execute(const vtkRemeshHostSurf
       lines.SlitLoops[slit.first] += slit.second;
     }
     merged[keep] = merged[other] = 1;
+    mergedInto[other] = keep;
     result.Lines[l] = 1;
     for (vtkIdType patch : around)
     {

@@ -27,9 +27,11 @@
  * and a patch that had it as an island is meshed across the slit that its
  * loop round it becomes (SlitLoops of the line points: one hole fewer). Where the front or the
  * local remesher still cannot mesh a patch with a merged corner, or only with a flawed mesh, the
- * remesher meshes again with that patch's lines kept (Keep). Each corner takes
- * part in one collapse at most, so no chain of them drifts further than
- * Length. Closed lines are left alone; an internal line (inside one patch,
+ * remesher meshes again with that patch's lines kept (Keep). A merged point
+ * stays where it is: a further short line at it (two short lines in a row)
+ * brings its other corner to that point when the line's input points stay
+ * within Length of it, so no chain of merges drifts further than Length.
+ * Closed lines are left alone; an internal line (inside one patch,
  * met twice along its loop) is merged like the others.
  *
  * Works on the discretised lines (vtkRemeshLinePoints): the collapsed line

@@ -392,6 +392,19 @@
         loops is refused. 0 keeps every line. Range [0, 0.5]; default
         0.2.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetCornerTurnLength"
+                            name="CornerTurnLength"
+                            label="Corner Turn Length"
+                            number_of_elements="1"
+                            default_values="0.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0" />
+        <Documentation>A point where a line turns by more than the corner
+        angle is a corner only if the line also turns so over this fraction
+        of the target edge length on each side: the jags of a scan's
+        boundary are then no corners. 0 measures the turn at the point only.
+        Range [0, 1]; default 0 (0.25 suits scans).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty command="SetRecoveryMode"
                          name="RecoveryMode"
                          label="Surface Recovery"

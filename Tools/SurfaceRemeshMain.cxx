@@ -58,6 +58,8 @@ Feature recovery:
 Remeshing (without --features-only):
   --edge-length H            target edge length (absolute, > 0)
   --relative-edge-length R   target edge length as a fraction of the diagonal
+  --min-edge-length L        no size below L, wherever asked for (absolute; default 0: none)
+  --max-edge-length L        no size above L, the target included (absolute; default 0: none)
   --smoothing-iterations N   rounds of smoothing + edge swaps after the front (default 3)
   --small-patch-area A       merge ridge-bounded patches smaller than A h^2 (default 0.25; 0: keep)
   --narrow-strip-width W     one sharp edge where two lines run closer than W h along
@@ -79,6 +81,8 @@ Remeshing (without --features-only):
   --size-gradation G         size growth per unit distance where the size drops (default 0.3)
   --dangling-line-length L   drop dangling ridges shorter than L h (default 2; 0: keep)
   --short-line-length L      merge the corners of lines shorter than L h (default 0.2; 0: keep)
+  --corner-turn-length L     a corner must also turn over L h each side, so the jags of
+                             a scan's boundary are none (default 0: at the point; 0.25 for scans)
   --recovery MODE            none | closest-point | quadratic | cubic: move the new
                              points off the input's facets (default none)
   --no-fidelity              skip the sampled distance between output and input
@@ -107,6 +111,8 @@ struct Options
   std::string Lines;
   double EdgeLength = 0.0;
   double RelativeEdgeLength = 0.0;
+  double MinimumEdgeLength = 0.0;
+  double MaximumEdgeLength = 0.0;
   std::string Recovery = "none";
   int Threads = 0;
   int SmoothingIterations = 3;
@@ -123,6 +129,7 @@ struct Options
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
   double ShortLineLength = 0.2;
+  double CornerTurnLength = 0.0;
   std::string Report;
   bool Quiet = false;
 };
@@ -250,6 +257,14 @@ Options ParseArguments(int argc, char* argv[])
         BadUsage("--relative-edge-length must be in (0, 1]");
       }
     }
+    else if (arg == "--min-edge-length")
+    {
+      options.MinimumEdgeLength = ParseNumber(arg, value(), 0.0, VTK_DOUBLE_MAX);
+    }
+    else if (arg == "--max-edge-length")
+    {
+      options.MaximumEdgeLength = ParseNumber(arg, value(), 0.0, VTK_DOUBLE_MAX);
+    }
     else if (arg == "--adaptive-size")
     {
       options.AdaptiveSize = true;
@@ -320,6 +335,10 @@ Options ParseArguments(int argc, char* argv[])
     {
       options.DanglingLineLength = ParseNumber(arg, value(), 0.0, 100.0);
     }
+    else if (arg == "--corner-turn-length")
+    {
+      options.CornerTurnLength = ParseNumber(arg, value(), 0.0, 1.0);
+    }
     else if (arg == "--short-line-length")
     {
       options.ShortLineLength = ParseNumber(arg, value(), 0.0, 0.5);
@@ -382,6 +401,11 @@ Options ParseArguments(int argc, char* argv[])
   if (options.EdgeLength > 0.0 && options.RelativeEdgeLength > 0.0)
   {
     BadUsage("give --edge-length or --relative-edge-length, not both");
+  }
+  if (options.MinimumEdgeLength > 0.0 && options.MaximumEdgeLength > 0.0 &&
+      options.MinimumEdgeLength > options.MaximumEdgeLength)
+  {
+    BadUsage("--min-edge-length must not exceed --max-edge-length");
   }
   return options;
 }
@@ -548,6 +572,8 @@ int main(int argc, char* argv[])
     {
       remesher->SetRelativeEdgeLength(options.RelativeEdgeLength);
     }
+    remesher->SetMinimumEdgeLength(options.MinimumEdgeLength);
+    remesher->SetMaximumEdgeLength(options.MaximumEdgeLength);
     remesher->SetSmoothingIterations(options.SmoothingIterations);
     remesher->SetMeasureFidelity(options.MeasureFidelity);
     remesher->SetSmallPatchArea(options.SmallPatchArea);
@@ -577,6 +603,7 @@ int main(int argc, char* argv[])
     remesher->SetSizeGradation(options.SizeGradation);
     remesher->SetDanglingLineLength(options.DanglingLineLength);
     remesher->SetShortLineLength(options.ShortLineLength);
+    remesher->SetCornerTurnLength(options.CornerTurnLength);
     const std::pair<const char*, int> recoveryModes[] = {
       { "none", vtkDiscreteSurfaceRemesher::RECOVERY_NONE },
       { "closest-point", vtkDiscreteSurfaceRemesher::RECOVERY_CLOSEST_POINT },
@@ -743,6 +770,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "dropped_dangling_lines", count("DroppedDanglingLines"));
       report.Set("mesh", "split_line_chords", count("LineSplitChords"));
       report.Set("mesh", "collapsed_short_lines", count("CollapsedShortLines"));
+      report.Set("mesh", "dropped_jagged_corners", count("DroppedJaggedCorners"));
       report.Set("mesh", "vanished_sliver_patches", count("VanishedSliverPatches"));
       report.Set("mesh", "short_line_retries", count("ShortLineRetries"));
       report.Set("mesh", "dropped_inner_lines", count("DroppedInnerLines"));

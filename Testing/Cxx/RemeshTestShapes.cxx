@@ -181,6 +181,36 @@ vtkSmartPointer<vtkPolyData> OpenSquare(int resolution)
   return Copy(plane);
 }
 
+vtkSmartPointer<vtkPolyData> SquareWithJaggedBoundary(int resolution, double amplitude)
+{
+  auto square = OpenSquare(resolution);
+  vtkPoints* points = square->GetPoints();
+  const double step = 1.0 / resolution;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    // Indices along the two sides, from the plane's origin (-0.5, -0.5).
+    const long u = std::lround((x[0] + 0.5) / step);
+    const long v = std::lround((x[1] + 0.5) / step);
+    const bool cornerPoint = (u == 0 || u == resolution) && (v == 0 || v == resolution);
+    if (cornerPoint)
+    {
+      continue;
+    }
+    if (v == 0 || v == resolution)
+    {
+      x[1] += (u % 2 ? amplitude : -amplitude);
+    }
+    else if (u == 0 || u == resolution)
+    {
+      x[0] += (v % 2 ? amplitude : -amplitude);
+    }
+    points->SetPoint(i, x);
+  }
+  return square;
+}
+
 vtkSmartPointer<vtkPolyData> ThreeFacesOnOneEdge()
 {
   return Make({ 0, 0, 0, 0, 0, 1, 1, 0, 0.5, -0.5, 0.8, 0.5, -0.5, -0.8, 0.5 },
@@ -528,6 +558,69 @@ vtkSmartPointer<vtkPolyData> SquareWithRegionStep(double step, bool strip)
   {
     region->InsertNextValue(value);
   }
+  square->GetCellData()->AddArray(region);
+  return square;
+}
+
+vtkSmartPointer<vtkPolyData> SquareWithTwoShortLinesInARow(double s1, double s2)
+{
+  const double b = 0.5 + s1, c = 0.5 + s1 + s2;
+  // 0 P0, 1 D1, 2 D2, 3 P1, 4 R, 5 P2, 6 U, 7 P3, 8 L, 9 A, 10 B, 11 C
+  const std::vector<double> coordinates = { 0,
+    0,
+    0,
+    0.25,
+    0,
+    0,
+    0.75,
+    0,
+    0,
+    1,
+    0,
+    0,
+    1,
+    0.5,
+    0,
+    1,
+    1,
+    0,
+    b,
+    1,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0.5,
+    0,
+    0.5,
+    0.5,
+    0,
+    b,
+    0.5,
+    0,
+    c,
+    0.5,
+    0 };
+  // Convex regions, counter-clockwise, each fanned from its first point.
+  const std::vector<std::pair<int, std::vector<vtkIdType>>> regions = { { 0, { 0, 1, 9, 8 } },
+    { 1, { 1, 2, 11, 10, 9 } },
+    { 3, { 2, 3, 4, 11 } },
+    { 2, { 6, 10, 11, 4, 5 } },
+    { 0, { 7, 8, 9, 10, 6 } } };
+  std::vector<std::vector<vtkIdType>> faces;
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (const auto& polygon : regions)
+  {
+    const auto& ids = polygon.second;
+    for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+    {
+      faces.push_back({ ids[0], ids[k], ids[k + 1] });
+      region->InsertNextValue(polygon.first);
+    }
+  }
+  auto square = Make(coordinates, faces);
   square->GetCellData()->AddArray(region);
   return square;
 }

@@ -28,6 +28,10 @@ vtkSmartPointer<vtkPolyData> Sphere(int theta = 32, int phi = 16);
 vtkSmartPointer<vtkPolyData> Torus();
 /// Open unit square from vtkPlaneSource (quads), resolution x resolution.
 vtkSmartPointer<vtkPolyData> OpenSquare(int resolution = 4);
+/// The open unit square of OpenSquare(resolution) whose boundary points
+/// but the four corners move across the side by `amplitude`, in and out in
+/// turn: a jagged boundary that turns at every point, as a scan's does.
+vtkSmartPointer<vtkPolyData> SquareWithJaggedBoundary(int resolution, double amplitude);
 /// VTK's Dini surface (96 x 48, open): at its pinched end (v = 0.001) the
 /// faces are slivers 3.8 long and 7e-4 wide round the axis, with ridges
 /// between them, so lines run closer together than a thousandth of the size.
@@ -97,6 +101,13 @@ vtkSmartPointer<vtkPolyData> ChamferedBlock(double chamfer);
 /// (one quad per profile segment): where the profile turns by more than
 /// the feature angle, a ridge runs along x.
 vtkSmartPointer<vtkPolyData> ExtrudedProfile(const std::vector<std::array<double, 2>>& profile);
+/// Unit square in z = 0 cut into five convex regions (integer cell array
+/// "Region", fan-triangulated) whose borders meet y = 0.5 at three corners
+/// A (0.5, 0.5), B = A + (s1, 0) and C = B + (s2, 0): a line from A down to
+/// (0.25, 0), one from B up to (B.x, 1) and one from C down to (0.75, 0);
+/// AB and BC are two short lines in a row (region 1 below them, 0 and 2
+/// above).
+vtkSmartPointer<vtkPolyData> SquareWithTwoShortLinesInARow(double s1, double s2);
 /// Flat square [0, 4]^2 in z = 0 (8 triangles) with an integer cell array
 /// "Region": 1 on the one face B (1, 2), C (3, 2), A (2, 2.3), whose angle
 /// at A is 146.6 degrees, 0 elsewhere. As a region patch it is one sliver

@@ -813,6 +813,42 @@ TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoi
   }
 }
 
+TEST(DiscreteSurfaceRemesher, TwoShortLinesInARowBothMerge)
+{
+  // Corners A, B, C 0.004 and 0.007 apart on y = 0.5, a line leaving each,
+  // at h = 0.1 (merge length 0.02). AB merges first (into B, the junction);
+  // BC was then refused, since B had taken part in a merge, and its segment
+  // of 0.007 made needles. Now C comes to B, the point that stays, as it
+  // lies within the merge length of it: one point for all three.
+  auto square = RemeshTestShapes::SquareWithTwoShortLinesInARow(0.004, 0.007);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(square);
+  remesher->SetRegionArrayName("Region");
+  remesher->SetTargetEdgeLength(0.1);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("CollapsedShortLines"), 2.0);
+  EXPECT_GT(result.Count("MinimumAngle"), 25.0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
+  std::set<double> regions;
+  auto* region = result.Mesh->GetCellData()->GetArray("Region");
+  ASSERT_NE(region, nullptr);
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    regions.insert(region->GetTuple1(c));
+  }
+  EXPECT_EQ(regions.size(), 4u);
+  // Every output point stays away from A and C but for the merged one at B.
+  for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+  {
+    const double* x = result.Mesh->GetPoint(p);
+    const double toB = std::hypot(x[0] - 0.504, x[1] - 0.5);
+    EXPECT_TRUE(toB < 1e-6 || toB > 0.02) << x[0] << " " << x[1];
+  }
+}
+
 TEST(DiscreteSurfaceRemesher, AShortLineAtTheEndOfAStripAsNarrowStays)
 {
   // A strip 0.003 wide ends in a line of that length: merging its corners
@@ -1157,6 +1193,9 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
   EXPECT_EQ(remesher->GetCurvatureAngle(), 20.0);
   remesher->SetCurvatureAngle(0.0); // clamped
   EXPECT_EQ(remesher->GetCurvatureAngle(), 1.0);
+  EXPECT_EQ(remesher->GetCornerTurnLength(), 0.0);
+  remesher->SetCornerTurnLength(2.0); // clamped
+  EXPECT_EQ(remesher->GetCornerTurnLength(), 1.0);
   EXPECT_EQ(remesher->GetChordError(), 0.0);
   remesher->SetChordError(-1.0); // clamped
   EXPECT_EQ(remesher->GetChordError(), 0.0);
@@ -1178,6 +1217,7 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
          "MaximumEdgeLength",
          "FeatureAngle",
          "CornerAngle",
+         "CornerTurnLength",
          "RegionArrayName",
          "MinimumAngle",
          "OutputPointsPrecision",
@@ -1194,6 +1234,49 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
   {
     EXPECT_NE(text.str().find(name), std::string::npos) << name;
   }
+}
+
+TEST(DiscreteSurfaceRemesher, AJaggedBoundaryHasNoCornerAtEveryJag)
+{
+  // A square whose boundary points step 0.004 in and out every 0.01 turn
+  // by 77 degrees each, so each was a corner and each boundary line one
+  // segment of 0.01: at h = 0.15 the segments stayed and their triangles
+  // were needles. Measured over h/4 (CornerTurnLength 0.25) the jags
+  // hardly turn: only the four
+  // corners of the square are corners, and its four sides are lines.
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(RemeshTestShapes::SquareWithJaggedBoundary(100, 0.004));
+  remesher->SetTargetEdgeLength(0.15);
+  remesher->SetCornerTurnLength(0.25);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("DroppedJaggedCorners"), 350.0);
+  EXPECT_EQ(result.Count("NumberOfMeshLines"), 4.0);
+  EXPECT_GT(result.Count("MinimumAngle"), 30.0);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.95);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+TEST(DiscreteSurfaceRemesher, EdgeLengthBoundsCapTheTargetAndMayNotCross)
+{
+  // The maximum caps the target: edges of 0.5 asked for on the unit cube,
+  // at most 0.2 allowed, give edges round 0.2.
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(RemeshTestShapes::Cube());
+  remesher->SetTargetEdgeLength(0.5);
+  remesher->SetMaximumEdgeLength(0.2);
+  const auto capped = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(capped.Errors, 0) << capped.Message;
+  EXPECT_NEAR(capped.Count("TargetEdgeLength"), 0.2, 1e-12);
+  EXPECT_GT(capped.Count("EdgesInBand"), 0.9);
+  // A minimum above the maximum is refused with a message naming both.
+  remesher->SetMinimumEdgeLength(0.3);
+  const auto crossed = RemeshTestChecks::Update(remesher);
+  EXPECT_GT(crossed.Errors, 0);
+  EXPECT_NE(
+    crossed.Message.find("minimum edge length 0.3 exceeds the maximum 0.2"), std::string::npos)
+    << crossed.Message;
+  EXPECT_EQ(crossed.Mesh->GetNumberOfCells(), 0);
 }
 
 TEST(DiscreteSurfaceRemesher, SharpEdgeOfAWedgeIsMeshedByTheFront)

@@ -666,6 +666,26 @@ class Suite:
             raise Failure("mean quality %.3f < 0.9 on a cube" % quality["mean_quality"])
         return "%d triangles, mean quality %.3f" % (triangle_count(data), quality["mean_quality"])
 
+    def edge_length_bounds(self):
+        """--max-edge-length caps the target: asked for edges of 0.5 on the
+        unit cube with at most 0.2, the report's target is 0.2 and the band
+        holds round it."""
+        output = self.path("out_remesh_bounds.vtp")
+        report = self.path("report_remesh_bounds.json")
+        result = self.tool.run(self.valid_vtp(), output, "--edge-length", "0.5",
+                               "--max-edge-length", "0.2", "--report", report)
+        require_no_crash(result)
+        if result.returncode != 0:
+            raise Failure("remeshing with --max-edge-length failed: " + result.describe())
+        require_valid_output(output)
+        quality = read_report(report).get("quality", {})
+        target = quality.get("target_edge_length")
+        if target is None or abs(target - 0.2) > 1e-9:
+            raise Failure("--max-edge-length 0.2 ignored: target %r" % target)
+        if quality.get("edges_in_band", 0.0) < 0.9:
+            raise Failure("edges in band %.3f < 0.9 round the capped size" % quality["edges_in_band"])
+        return "target %.3f, edges in band %.3f" % (target, quality["edges_in_band"])
+
     def remesh_preparation_options(self):
         """--no-ridges, --no-merge and --no-orientation-repair reach the remesher
         too (they were taken and ignored without --features-only): the cube
@@ -813,6 +833,8 @@ class Suite:
             ("feature-angle-out-of-range", ["{IN}", "{OUT}", "--features-only", "--feature-angle", "200"]),
             ("edge-length-negative", ["{IN}", "{OUT}", "--edge-length", "-1"]),
             ("recovery-unknown", ["{IN}", "{OUT}", "--recovery", "bogus"]),
+            ("min-edge-length-above-max", ["{IN}", "{OUT}", "--min-edge-length", "0.2",
+                                           "--max-edge-length", "0.1"]),
             ("threads-zero", ["{IN}", "{OUT}", "--features-only", "--threads", "0"]),
             ("input-extension-xyz", [self.path("cube.xyz"), "{OUT}", "--features-only"]),
             ("output-extension-xyz", ["{IN}", self.path("out.xyz"), "--features-only"]),
@@ -849,6 +871,7 @@ class Suite:
         self.case("options.remesh", self.remesh)
         self.case("options.recovery-modes", self.recovery_modes)
         self.case("options.remesh-preparation", self.remesh_preparation_options)
+        self.case("options.edge-length-bounds", self.edge_length_bounds)
         self.case("options.region-array-missing", self.missing_region_array)
         refusals = [
             ("output-folder-missing", ["{IN}", "{WORK}/no/such/folder/out.vtp", "--features-only"]),
