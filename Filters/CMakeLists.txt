@@ -26,6 +26,7 @@ set(private_classes
   vtkRemeshShortLines
   vtkRemeshSizeFromGeometry
   vtkRemeshSizingField
+  vtkRemeshStretch
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery
   vtkRemeshTriangleGrid)

@@ -31,6 +31,7 @@
 #include "vtkRemeshShortLines.h"
 #include "vtkRemeshSizeFromGeometry.h"
 #include "vtkRemeshSizingField.h"
+#include "vtkRemeshStretch.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkRemeshSurfaceRecovery.h"
 #include "vtkTimerLog.h"
@@ -282,18 +283,34 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* original = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || input->GetNumberOfCells() == 0)
+  if (!original || original->GetNumberOfCells() == 0)
   {
     return 1; // empty in, empty out
   }
   vtkNew<vtkTimerLog> timer;
 
+  // Stretched elements are isotropic ones of the surface squeezed along the
+  // stretch direction: from here on the input is that surface.
+  const vtkRemeshStretch stretch(this->StretchFactor, this->StretchDirection);
+  if (!stretch.Valid)
+  {
+    vtkErrorMacro("Cannot remesh: the stretch direction ("
+                  << this->StretchDirection[0] << ", " << this->StretchDirection[1] << ", "
+                  << this->StretchDirection[2] << ") is zero or not finite.");
+    return 0;
+  }
+  const vtkSmartPointer<vtkPolyData> squeezed = stretch.Mapped(original, stretch.Squeeze);
+  vtkPolyData* input = squeezed;
+  const vtkSmartPointer<vtkPolyData> squeezedLines =
+    stretch.Mapped(vtkPolyData::GetData(inputVector[1]), stretch.Squeeze);
+
   // 1. Feature recovery (§2): host, ridges, corners, lines, patches.
   vtkRemeshFeatureStages stages;
   stages.SetFrom(this);
-  vtkPolyData* userLines = vtkPolyData::GetData(inputVector[1]);
+  stages.Stretch = stretch.Squeeze;
+  vtkPolyData* userLines = squeezedLines;
   const vtkRemeshStatus status = stages.Execute(
     input, userLines, [this](double fraction) { return this->ReportProgress(0.15 * fraction); });
   int result = 1;
@@ -304,8 +321,15 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   const auto& host = stages.Host;
   auto& patches = stages.Patches;
 
-  // The desired size: uniform for now, from the bounds when not given.
-  const auto& b = host.Bounds;
+  // The desired size: uniform for now, from the bounds when not given (the
+  // input's own, also when stretched).
+  double inputBounds[6];
+  std::copy(host.Bounds.begin(), host.Bounds.end(), inputBounds);
+  if (stretch.Active())
+  {
+    original->GetBounds(inputBounds);
+  }
+  const double* b = inputBounds;
   const double diagonal = std::sqrt(
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   vtkRemeshSizingField size;
@@ -368,10 +392,17 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     dataSizes = fromInput.Points;
   }
   vtkDataSet* backgroundMesh = vtkDataSet::GetData(inputVector[2]);
-  const vtkRemeshBackgroundSize::Samples samples =
+  // Background meshes and sources are in the input's space: the samples of
+  // the host go there, and the sizes found come back.
+  vtkRemeshBackgroundSize::Samples samples =
     backgroundMesh || !this->SizeSources.empty()
       ? vtkRemeshBackgroundSize::SamplePoints(host, 0.5 * h)
       : vtkRemeshBackgroundSize::Samples();
+  for (auto& sample : samples)
+  {
+    vtkRemeshStretch::Apply(stretch.Unsqueeze, sample.data());
+  }
+  const std::size_t hostSizes = dataSizes.size();
   vtkIdType backgroundOutside = 0;
   if (backgroundMesh)
   {
@@ -403,6 +434,10 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro("Size source " << s << " at (" << source[0] << ", " << source[1] << ", "
                                    << source[2] << ") with radius " << source[3]
                                    << " reaches no part of the surface.");
+  }
+  for (std::size_t k = hostSizes; k < dataSizes.size(); ++k)
+  {
+    vtkRemeshStretch::Apply(stretch.Squeeze, dataSizes[k].data());
   }
 
   // Where the geometry asks for less than h: curvature and bent lines that
@@ -697,11 +732,14 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshAssembly assembly;
   assembly.PointsDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION ||
                           (this->OutputPointsPrecision == vtkAlgorithm::DEFAULT_PRECISION &&
-                            input->GetPoints()->GetDataType() == VTK_DOUBLE);
+                            original->GetPoints()->GetDataType() == VTK_DOUBLE);
   assembly.GeneratePatchIds = this->GeneratePatchIds;
   assembly.GenerateHostFaceIds = this->GenerateHostFaceIds;
   assembly.Execute(
     input, stages.Prepared, host, points, triangles, trianglePatch, triangleHost, output);
+  // Stretched back: the output's points (and its lines', which share them)
+  // in the input's space; the quality is the squeezed mesh's.
+  stretch.MapInPlace(output->GetPoints(), stretch.Unsqueeze);
   const vtkRemeshAssembly::Quality quality = vtkRemeshAssembly::Measure(points, triangles, h, &forced);
   // The lines of the new mesh (output 1): each kept line whose every
   // segment is an edge of the mesh (not a dangling ridge given up before
@@ -752,6 +790,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     { "LineSplitChords", static_cast<double>(linePoints.SplitChords) },
     { "CollapsedShortLines", static_cast<double>(collapsed.Collapsed) },
     { "DroppedJaggedCorners", static_cast<double>(jaggedCorners) },
+    { "StretchFactor", stretch.Active() ? this->StretchFactor : 1.0 },
     { "VanishedSliverPatches", static_cast<double>(collapsed.Vanished) },
     { "ShortLineRetries", static_cast<double>(shortLineRetries) },
     { "DroppedInnerLines", static_cast<double>(frontCounts.DroppedInnerLines) },
@@ -813,6 +852,9 @@ void vtkDiscreteSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
   os << indent << "CornerTurnLength: " << this->CornerTurnLength << "\n";
+  os << indent << "StretchFactor: " << this->StretchFactor << "\n";
+  os << indent << "StretchDirection: (" << this->StretchDirection[0] << ", "
+     << this->StretchDirection[1] << ", " << this->StretchDirection[2] << ")\n";
   os << indent << "DetectRidges: " << (this->DetectRidges ? "On" : "Off") << "\n";
   os << indent << "MergePoints: " << (this->MergePoints ? "On" : "Off") << "\n";
   os << indent << "RelativeMergeTolerance: " << this->RelativeMergeTolerance << "\n";

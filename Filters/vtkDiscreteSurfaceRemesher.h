@@ -325,6 +325,28 @@ public:
 
   ///@{
   /**
+   * Stretching: elements StretchFactor times longer along StretchDirection
+   * (projected on the surface) than across it, as a CFD mesh along a flow or
+   * a hull. The mesh is made isotropic on the surface squeezed by
+   * 1 / StretchFactor along the direction and stretched back (see
+   * vtkRemeshStretch): every size (target, bounds, sources, arrays,
+   * background) is the length across; along the direction an edge is
+   * StretchFactor times that. Points stay on the input's facets, data carry
+   * over as without; ridges and corners are judged by their angles in the
+   * input's space. The report's quality, band and distances are measured in
+   * the squeezed space, where the elements should be equilateral. Factor
+   * range [0.01, 100], 1 (the default) for none; a factor below 1 shortens
+   * the edges along the direction. The direction must not be zero (an
+   * error). Default direction (1, 0, 0).
+   */
+  vtkSetClampMacro(StretchFactor, double, 0.01, 100.0);
+  vtkGetMacro(StretchFactor, double);
+  vtkSetVector3Macro(StretchDirection, double);
+  vtkGetVector3Macro(StretchDirection, double);
+  ///@}
+
+  ///@{
+  /**
    * With AdaptiveSize: the largest angle, in degrees, by which the surface
    * may turn along one edge. Range [1, 90]. Default 20.
    */
@@ -435,6 +457,8 @@ private:
   double DanglingLineLength = 2.0;
   double ShortLineLength = 0.2;
   double CornerTurnLength = 0.0;
+  double StretchFactor = 1.0;
+  double StretchDirection[3] = { 1.0, 0.0, 0.0 };
   double SmallPatchArea = 0.25;
   double NarrowStripWidth = 0.0;
   bool AdaptiveSize = false;

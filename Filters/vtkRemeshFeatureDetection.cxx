@@ -29,6 +29,15 @@
 namespace
 {
 //------------------------------------------------------------------------------
+// x <- S x for a symmetric 3 x 3 S (row-major).
+void ApplySymmetric(const double* S, double x[3])
+{
+  const double y[3] = { S[0] * x[0] + S[1] * x[1] + S[2] * x[2],
+    S[3] * x[0] + S[4] * x[1] + S[5] * x[2],
+    S[6] * x[0] + S[7] * x[1] + S[8] * x[2] };
+  std::copy_n(y, 3, x);
+}
+
 struct ClassifyEdges
 {
   const vtkRemeshHostSurface& Host;
@@ -73,8 +82,18 @@ struct ClassifyEdges
         else if (this->Options.DetectRidges &&
                  (this->Options.SuppressedRidges.empty() || !this->Options.SuppressedRidges[e]))
         {
-          const double* n0 = this->Host.GetFaceNormal(faces[0]);
-          const double* n1 = this->Host.GetFaceNormal(faces[1]);
+          double n0[3], n1[3];
+          std::copy_n(this->Host.GetFaceNormal(faces[0]), 3, n0);
+          std::copy_n(this->Host.GetFaceNormal(faces[1]), 3, n1);
+          if (this->Options.Stretch.size() == 9)
+          {
+            // A normal of the host is S^-T times the input's: the input's
+            // is S times the host's (S symmetric).
+            ApplySymmetric(this->Options.Stretch.data(), n0);
+            ApplySymmetric(this->Options.Stretch.data(), n1);
+            vtkMath::Normalize(n0);
+            vtkMath::Normalize(n1);
+          }
           double cosine = vtkMath::Dot(n0, n1);
           // Faces wound the same way along the edge disagree in orientation:
           // compare one normal reversed, so a flip does not fake a ridge.
@@ -277,6 +296,28 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
   auto otherEnd = [&](vtkIdType edge, vtkIdType vertex)
   { return host.Edges[edge][0] == vertex ? host.Edges[edge][1] : host.Edges[edge][0]; };
 
+  // A direction of the host's space in the input's: S^-1 times it.
+  std::vector<double> inverse;
+  if (this->Stretch.size() == 9)
+  {
+    double m[3][3], mi[3][3];
+    for (int i = 0; i < 9; ++i)
+    {
+      m[i / 3][i % 3] = this->Stretch[i];
+    }
+    vtkMath::Invert3x3(m, mi);
+    for (int i = 0; i < 9; ++i)
+    {
+      inverse.push_back(mi[i / 3][i % 3]);
+    }
+  }
+  auto toInputSpace = [&](double x[3])
+  {
+    if (!inverse.empty())
+    {
+      ApplySymmetric(inverse.data(), x);
+    }
+  };
   // The point TurnScale along the chain of feature edges from v over
   // `edge` (not past a vertex of fewer or more than two feature edges, of
   // another kind, or back at v; the farthest point reached there).
@@ -318,6 +359,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
     const double* b = host.GetPoint(ahead);
     double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
     double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
+    toInputSpace(incoming);
+    toInputSpace(outgoing);
     vtkMath::Normalize(incoming);
     vtkMath::Normalize(outgoing);
     return vtkMath::Dot(incoming, outgoing) < cosine;
@@ -353,6 +396,8 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
       const double* b = host.GetPoint(otherEnd(edges[1], v));
       double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
       double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
+      toInputSpace(incoming);
+      toInputSpace(outgoing);
       vtkMath::Normalize(incoming);
       vtkMath::Normalize(outgoing);
       if (vtkMath::Dot(incoming, outgoing) < cosineCornerAngle &&

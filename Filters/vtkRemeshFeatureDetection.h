@@ -42,6 +42,12 @@ public:
   /// chain of feature edges through it also turns by more between its
   /// points TurnScale back and ahead.
   double TurnScale = 0.0;
+  /// Optional, a symmetric 3 x 3 map (row-major) from the input's space to
+  /// the host's (a stretched mesh is made as an isotropic one of the input
+  /// squeezed along the stretch direction): angles between normals and
+  /// between line edges are then measured back in the input's space. Empty:
+  /// the host's space is the input's.
+  std::vector<double> Stretch;
   /// Optional region label per host face; edges between different labels are lines.
   std::vector<int> FaceRegions;
   /// Optional user feature edges as host vertex pairs.

@@ -164,6 +164,7 @@ vtkRemeshFeatures vtkRemeshFeatureStages::DetectFeatures(const std::vector<char>
   detection.FeatureAngle = this->FeatureAngle;
   detection.CornerAngle = this->CornerAngle;
   detection.TurnScale = this->TurnScale;
+  detection.Stretch = this->Stretch;
   detection.DetectRidges = this->DetectRidges;
   detection.FaceRegions = this->FaceRegions;
   detection.UserEdges = this->UserEdges;

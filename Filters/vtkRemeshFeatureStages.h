@@ -38,6 +38,9 @@ public:
   double RelativeMergeTolerance = 1e-6;
   bool RepairOrientation = true;
   std::string RegionArrayName;
+  /// Optional: the map from the input's space to the host's (see
+  /// vtkRemeshFeatureDetection::Stretch); the input comes already mapped.
+  std::vector<double> Stretch;
 
   // Products (valid when Execute returned an Ok status).
   vtkRemeshPreparedSurface Prepared;

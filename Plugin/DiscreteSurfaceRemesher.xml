@@ -325,6 +325,29 @@
         which the surface may turn along one edge. Range [1, 90]; default
         20.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetStretchFactor"
+                            name="StretchFactor"
+                            label="Stretch Factor"
+                            number_of_elements="1"
+                            default_values="1.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100.0" />
+        <Documentation>Elements this many times longer along the Stretch
+        Direction (projected on the surface) than across it; every size is
+        the length across. The quality in the report is measured on the
+        surface squeezed by this factor along the direction. Range
+        [0.01, 100]; default 1 (no stretching).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetStretchDirection"
+                            name="StretchDirection"
+                            label="Stretch Direction"
+                            number_of_elements="3"
+                            default_values="1.0 0.0 0.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The direction along which elements are Stretch Factor
+        times longer (need not be of unit length; not zero).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty command="SetSizeGradation"
                             name="SizeGradation"
                             label="Size Gradation"
@@ -482,10 +505,13 @@
         <Property name="BackgroundMesh" />
         <Property name="BackgroundArrayName" />
         <Property name="SizeSources" />
+        <Property name="StretchFactor" />
+        <Property name="StretchDirection" />
       </PropertyGroup>
       <PropertyGroup label="Features">
         <Property name="FeatureAngle" />
         <Property name="CornerAngle" />
+        <Property name="CornerTurnLength" />
         <Property name="RegionArrayName" />
       </PropertyGroup>
       <PropertyGroup label="Front and Output">

@@ -78,6 +78,9 @@ Remeshing (without --features-only):
   --adaptive-size            smaller edges where the surface curves or a line bends
                              (down to h/10, graded; default: off)
   --curvature-angle DEG      with --adaptive-size: most an edge may turn the surface by (default 20)
+  --stretch F                edges F times longer along --stretch-direction than across
+                             (sizes are the length across; default 1: isotropic)
+  --stretch-direction X,Y,Z  the stretch direction (default 1,0,0)
   --size-gradation G         size growth per unit distance where the size drops (default 0.3)
   --dangling-line-length L   drop dangling ridges shorter than L h (default 2; 0: keep)
   --short-line-length L      merge the corners of lines shorter than L h (default 0.2; 0: keep)
@@ -126,6 +129,8 @@ struct Options
   std::string BackgroundArray;
   std::vector<std::array<double, 5>> SizeSources;
   double CurvatureAngle = 20.0;
+  double StretchFactor = 1.0;
+  std::array<double, 3> StretchDirection{ { 1.0, 0.0, 0.0 } };
   double SizeGradation = 0.3;
   double DanglingLineLength = 2.0;
   double ShortLineLength = 0.2;
@@ -314,6 +319,34 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--chord-error")
     {
       options.ChordError = ParseNumber(arg, value(), 0.0, 1.0);
+    }
+    else if (arg == "--stretch")
+    {
+      options.StretchFactor = ParseNumber(arg, value(), 0.01, 100.0);
+    }
+    else if (arg == "--stretch-direction")
+    {
+      const std::string text = value();
+      std::stringstream stream(text);
+      std::string item;
+      int k = 0;
+      bool ok = true;
+      while (std::getline(stream, item, ','))
+      {
+        char* end = nullptr;
+        const double number = std::strtod(item.c_str(), &end);
+        ok = ok && k < 3 && !item.empty() && end != item.c_str() && *end == '\0' &&
+             std::isfinite(number);
+        if (ok)
+        {
+          options.StretchDirection[k++] = number;
+        }
+      }
+      const auto& d = options.StretchDirection;
+      if (!ok || k != 3 || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] == 0.0)
+      {
+        BadUsage("--stretch-direction needs X,Y,Z, not all 0, got '" + text + "'");
+      }
     }
     else if (arg == "--curvature-angle")
     {
@@ -604,6 +637,8 @@ int main(int argc, char* argv[])
     remesher->SetDanglingLineLength(options.DanglingLineLength);
     remesher->SetShortLineLength(options.ShortLineLength);
     remesher->SetCornerTurnLength(options.CornerTurnLength);
+    remesher->SetStretchFactor(options.StretchFactor);
+    remesher->SetStretchDirection(options.StretchDirection.data());
     const std::pair<const char*, int> recoveryModes[] = {
       { "none", vtkDiscreteSurfaceRemesher::RECOVERY_NONE },
       { "closest-point", vtkDiscreteSurfaceRemesher::RECOVERY_CLOSEST_POINT },
@@ -722,6 +757,7 @@ int main(int argc, char* argv[])
       report.Set("sizing", "chord_error", options.ChordError);
       report.Set("sizing", "curvature_angle", options.CurvatureAngle);
       report.Set("sizing", "gradation", options.SizeGradation);
+      report.Set("sizing", "stretch_factor", count("StretchFactor"));
       report.Set("sizing", "curvature_sources", count("SizeCurvatureSources"));
       report.Set("sizing", "line_sources", count("SizeLineSources"));
       report.Set("sizing", "size_array", options.SizeArray);

@@ -1218,6 +1218,8 @@ TEST(DiscreteSurfaceRemesher, ParametersRoundTripAndArePrinted)
          "FeatureAngle",
          "CornerAngle",
          "CornerTurnLength",
+         "StretchFactor",
+         "StretchDirection",
          "RegionArrayName",
          "MinimumAngle",
          "OutputPointsPrecision",
@@ -1255,6 +1257,116 @@ TEST(DiscreteSurfaceRemesher, AJaggedBoundaryHasNoCornerAtEveryJag)
   EXPECT_GT(result.Count("MinimumAngle"), 30.0);
   EXPECT_GT(result.Count("EdgesInBand"), 0.95);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+namespace
+{
+// Median over the triangles of their extent along the unit `d` over their
+// extent across it.
+double MedianStretch(vtkPolyData* mesh, const double d[3])
+{
+  std::vector<double> along, across;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    double low = VTK_DOUBLE_MAX, high = -VTK_DOUBLE_MAX, wide = 0.0;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      double x[3];
+      mesh->GetPoint(ids->GetId(i), x);
+      low = std::min(low, vtkMath::Dot(x, d));
+      high = std::max(high, vtkMath::Dot(x, d));
+      for (vtkIdType j = 0; j < i; ++j)
+      {
+        double y[3], e[3];
+        mesh->GetPoint(ids->GetId(j), y);
+        vtkMath::Subtract(x, y, e);
+        const double t = vtkMath::Dot(e, d);
+        wide = std::max(wide, std::sqrt(std::max(0.0, vtkMath::Dot(e, e) - t * t)));
+      }
+    }
+    along.push_back(high - low);
+    across.push_back(wide);
+  }
+  std::nth_element(along.begin(), along.begin() + along.size() / 2, along.end());
+  std::nth_element(across.begin(), across.begin() + across.size() / 2, across.end());
+  return along[along.size() / 2] / across[across.size() / 2];
+}
+} // namespace
+
+TEST(DiscreteSurfaceRemesher, StretchedElementsAreLongerAlongTheStretchDirection)
+{
+  // The unit square with a linear field, stretched 3 times along x at
+  // h = 0.05 across: the triangles are about three times as long along x
+  // as without, every point stays on the square, the field is exact at the
+  // new points, and the squeezed mesh (where the quality is measured) is
+  // as good as an isotropic one.
+  auto square = RemeshTestShapes::OpenSquare(10);
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Field");
+  for (vtkIdType p = 0; p < square->GetNumberOfPoints(); ++p)
+  {
+    const double* x = square->GetPoint(p);
+    field->InsertNextValue(1.0 + x[0] + 2.0 * x[1]);
+  }
+  square->GetPointData()->AddArray(field);
+  const double x[3] = { 1.0, 0.0, 0.0 };
+  double ratio[2] = { 0.0, 0.0 };
+  for (int stretched = 0; stretched < 2; ++stretched)
+  {
+    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+    remesher->SetInputData(square);
+    remesher->SetTargetEdgeLength(0.05);
+    remesher->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    remesher->SetStretchFactor(stretched ? 3.0 : 1.0);
+    remesher->SetStretchDirection(2.0, 0.0, 0.0); // any length
+    const auto result = RemeshTestChecks::Update(remesher);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    ratio[stretched] = MedianStretch(result.Mesh, x);
+    EXPECT_GT(result.Count("MeanQuality"), 0.97);
+    EXPECT_GT(result.Count("EdgesInBand"), 0.95);
+    EXPECT_EQ(result.Count("StretchFactor"), stretched ? 3.0 : 1.0);
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+    auto* values = result.Mesh->GetPointData()->GetArray("Field");
+    ASSERT_NE(values, nullptr);
+    for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const double* y = result.Mesh->GetPoint(p);
+      EXPECT_NEAR(y[2], 0.0, 1e-12);
+      EXPECT_LE(std::max(std::abs(y[0]), std::abs(y[1])), 0.5 + 1e-12);
+      EXPECT_NEAR(values->GetTuple1(p), 1.0 + y[0] + 2.0 * y[1], 1e-9);
+    }
+  }
+  // Each triangle is three times as long along x as the squeezed one it
+  // maps from; the isotropic mesh is another mesh, of other medians
+  // (measured: 1.04 and 2.56).
+  EXPECT_GT(ratio[1] / ratio[0], 2.2) << ratio[0] << " " << ratio[1];
+  EXPECT_LT(ratio[1] / ratio[0], 3.8) << ratio[0] << " " << ratio[1];
+  EXPECT_GT(ratio[1], 2.2);
+}
+
+TEST(DiscreteSurfaceRemesher, AStretchKeepsTheRidgesOfTheInputsSpace)
+{
+  // A fold of 35 degrees stretched 3 times along the normal of its plane:
+  // squeezed, the fold turns by 13 degrees only and was no ridge there.
+  // Its faces' angle is measured in the input's space: the ridge stays a
+  // line of the new mesh.
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(RemeshTestShapes::Fold(35.0));
+  remesher->SetTargetEdgeLength(0.2);
+  remesher->SetStretchFactor(3.0);
+  remesher->SetStretchDirection(0.0, 0.0, 1.0);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GT(result.Count("RidgeEdges"), 0.0);
+  EXPECT_EQ(result.Count("NumberOfPatches"), 2.0);
+  // A zero direction is refused with a message.
+  remesher->SetStretchDirection(0.0, 0.0, 0.0);
+  const auto zero = RemeshTestChecks::Update(remesher);
+  EXPECT_GT(zero.Errors, 0);
+  EXPECT_NE(zero.Message.find("stretch direction"), std::string::npos) << zero.Message;
+  EXPECT_EQ(zero.Mesh->GetNumberOfCells(), 0);
 }
 
 TEST(DiscreteSurfaceRemesher, EdgeLengthBoundsCapTheTargetAndMayNotCross)

@@ -686,6 +686,22 @@ class Suite:
             raise Failure("edges in band %.3f < 0.9 round the capped size" % quality["edges_in_band"])
         return "target %.3f, edges in band %.3f" % (target, quality["edges_in_band"])
 
+    def stretch(self):
+        """--stretch and --stretch-direction reach the remesher: the cube
+        stretched twice along z comes out valid, with the factor reported."""
+        output = self.path("out_remesh_stretch.vtp")
+        report = self.path("report_remesh_stretch.json")
+        result = self.tool.run(self.valid_vtp(), output, "--relative-edge-length", "0.1",
+                               "--stretch", "2", "--stretch-direction", "0,0,1", "--report", report)
+        require_no_crash(result)
+        if result.returncode != 0:
+            raise Failure("remeshing with --stretch failed: " + result.describe())
+        require_valid_output(output)
+        sizing = read_report(report).get("sizing", {})
+        if sizing.get("stretch_factor") != 2:
+            raise Failure("--stretch 2 not reported: %r" % sizing.get("stretch_factor"))
+        return "stretch factor %s" % sizing["stretch_factor"]
+
     def remesh_preparation_options(self):
         """--no-ridges, --no-merge and --no-orientation-repair reach the remesher
         too (they were taken and ignored without --features-only): the cube
@@ -833,6 +849,8 @@ class Suite:
             ("feature-angle-out-of-range", ["{IN}", "{OUT}", "--features-only", "--feature-angle", "200"]),
             ("edge-length-negative", ["{IN}", "{OUT}", "--edge-length", "-1"]),
             ("recovery-unknown", ["{IN}", "{OUT}", "--recovery", "bogus"]),
+            ("stretch-direction-zero", ["{IN}", "{OUT}", "--stretch", "2", "--stretch-direction", "0,0,0"]),
+            ("stretch-direction-two-numbers", ["{IN}", "{OUT}", "--stretch-direction", "1,0"]),
             ("min-edge-length-above-max", ["{IN}", "{OUT}", "--min-edge-length", "0.2",
                                            "--max-edge-length", "0.1"]),
             ("threads-zero", ["{IN}", "{OUT}", "--features-only", "--threads", "0"]),
@@ -872,6 +890,7 @@ class Suite:
         self.case("options.recovery-modes", self.recovery_modes)
         self.case("options.remesh-preparation", self.remesh_preparation_options)
         self.case("options.edge-length-bounds", self.edge_length_bounds)
+        self.case("options.stretch", self.stretch)
         self.case("options.region-array-missing", self.missing_region_array)
         refusals = [
             ("output-folder-missing", ["{IN}", "{WORK}/no/such/folder/out.vtp", "--features-only"]),
