@@ -32,6 +32,7 @@ set(test_sources
   Cxx/TestRemeshPatchRecovery.cxx
   Cxx/TestRemeshSelfIntersection.cxx
   Cxx/TestRemeshSizeFromGeometry.cxx
+  Cxx/TestRemeshStretch.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx
   Cxx/TestRemeshTriangleGrid.cxx
   Cxx/TestSharedData.cxx

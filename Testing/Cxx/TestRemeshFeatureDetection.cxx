@@ -2,8 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "RemeshTestShapes.h"
 #include "RemeshTestStages.h"
+#include "vtkRemeshStretch.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 TEST(RemeshFeatureDetection, CubeHasTwelveRidgesAndEightCorners)
 {
@@ -146,4 +149,45 @@ TEST(RemeshFeatureDetection, TouchingTetrahedraHaveANonManifoldVertex)
   const auto stages = RemeshTestStages::Run(RemeshTestShapes::TetrahedraTouchingAtAVertex());
   EXPECT_EQ(stages.Features.NumberOfNonManifoldVertices, 1);
   EXPECT_TRUE(stages.Features.CornerReasons[0] & vtkRemeshCornerNonManifold);
+}
+
+TEST(RemeshFeatureDetection, ATurnScaleKeepsTurnsThatLastAndDropsJags)
+{
+  // A jagged boundary: every point but the square's four corners turns by
+  // 77 degrees at the point, and hardly at all over 0.04 each side. What
+  // stays: the square's corners, and jag points whose window reaches round
+  // one of them (within 0.04: the remesher merges those as short lines).
+  const auto square = RemeshTestShapes::SquareWithJaggedBoundary(100, 0.004);
+  vtkRemeshFeatureDetection detection;
+  EXPECT_GT(RemeshTestStages::Run(square, detection).Features.NumberOfCorners, 350);
+  detection.TurnScale = 0.04;
+  const auto stages = RemeshTestStages::Run(square, detection);
+  EXPECT_LT(stages.Features.NumberOfCorners, 40);
+  int squareCorners = 0;
+  for (vtkIdType v = 0; v < stages.Host.GetNumberOfPoints(); ++v)
+  {
+    if (!stages.Features.IsCorner(v))
+    {
+      continue;
+    }
+    const double* x = stages.Host.GetPoint(v);
+    const double dx = 0.5 - std::abs(x[0]), dy = 0.5 - std::abs(x[1]);
+    EXPECT_LT(std::hypot(dx, dy), 0.05) << x[0] << " " << x[1];
+    squareCorners += std::hypot(dx, dy) < 1e-9 ? 1 : 0;
+  }
+  EXPECT_EQ(squareCorners, 4);
+}
+
+TEST(RemeshFeatureDetection, AStretchMeasuresAnglesInTheInputsSpace)
+{
+  // A fold of 35 degrees squeezed 3 times along z turns by 13 degrees
+  // only; with the map, its angle is the input's again.
+  auto fold = RemeshTestShapes::Fold(35.0);
+  const double z[3] = { 0.0, 0.0, 1.0 };
+  const vtkRemeshStretch stretch(3.0, z);
+  auto squeezed = stretch.Mapped(fold, stretch.Squeeze);
+  vtkRemeshFeatureDetection detection;
+  EXPECT_EQ(RemeshTestStages::Run(squeezed, detection).Features.NumberOfRidgeEdges, 0);
+  detection.Stretch = stretch.Squeeze;
+  EXPECT_EQ(RemeshTestStages::Run(squeezed, detection).Features.NumberOfRidgeEdges, 1);
 }
