@@ -81,7 +81,33 @@ def main():
     check(adaptive.GetNumberOfPolys() > 2 * uniform,
           "adaptive size: %d triangles against %d" % (adaptive.GetNumberOfPolys(), uniform))
 
-    passed = 16 - len(failures)
+    # Stretching through the wrapping: the sphere stretched 3 times along z
+    # has its triangles longer along z, against across, than without (the
+    # vector property takes three numbers). Measured: 1.18 against 0.73, less
+    # than 3 times as the poles, whose tangent planes are across z, keep theirs.
+    def extent_ratio(mesh):
+        along, across = [], []
+        for c in range(mesh.GetNumberOfCells()):
+            ids = mesh.GetCell(c).GetPointIds()
+            xyz = [mesh.GetPoint(ids.GetId(k)) for k in range(3)]
+            zs = [x[2] for x in xyz]
+            along.append(max(zs) - min(zs))
+            across.append(max(((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
+                              for a in xyz for b in xyz))
+        return sum(along) / sum(across)
+
+    remesher.AdaptiveSizeOff()
+    remesher.Update()
+    isotropic = extent_ratio(remesher.GetOutput())
+    remesher.SetStretchFactor(3.0)
+    remesher.SetStretchDirection(0.0, 0.0, 1.0)
+    check(remesher.GetStretchDirection() == (0.0, 0.0, 1.0), "stretch direction set")
+    remesher.Update()
+    stretched = extent_ratio(remesher.GetOutput())
+    check(field(remesher.GetOutput(), "StretchFactor") == 3.0 and stretched > 1.4 * isotropic,
+          "stretched 3 along z: extent along / across %.2f against %.2f" % (stretched, isotropic))
+
+    passed = 18 - len(failures)
     print(f"{passed} passed, {len(failures)} failed")
     return 1 if failures else 0
 
