@@ -674,6 +674,7 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
   vtkRemeshSurfaceRecovery recovery;
   recovery.RecoveryMode = static_cast<vtkRemeshSurfaceRecovery::Mode>(this->RecoveryMode);
   recovery.FeatureAngle = this->FeatureAngle;
+  recovery.Stretch = stretch.Squeeze;
   const vtkRemeshSurfaceRecovery::Counts recoveryCounts =
     recovery.Execute(host, stages.Features, patches, triangles, points);
   timer->StopTimer();

@@ -884,6 +884,20 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
   }
 
   // 5. Checks: undo the moves of the points of flipped or degenerate triangles.
+  // Normals compared in the input's space (S n; `in` may be `out`).
+  auto toInput = [this](const double* in, double out[3])
+  {
+    const double x[3] = { in[0], in[1], in[2] };
+    std::copy(x, x + 3, out);
+    if (this->Stretch.size() == 9)
+    {
+      const double* S = this->Stretch.data();
+      for (int r = 0; r < 3; ++r)
+      {
+        out[r] = S[3 * r] * x[0] + S[3 * r + 1] * x[1] + S[3 * r + 2] * x[2];
+      }
+    }
+  };
   const std::size_t numberOfTriangles = triangles.size() / 3;
   std::vector<double> qualityBefore(numberOfTriangles);
   std::vector<double> normalBefore(3 * numberOfTriangles);
@@ -931,8 +945,9 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
         continue; // a boundary or an edge of three or more triangles
       }
       const std::size_t t0 = halfEdges[i].second, t1 = halfEdges[i + 1].second;
-      const double* n0 = normalBefore.data() + 3 * t0;
-      const double* n1 = normalBefore.data() + 3 * t1;
+      double n0[3], n1[3];
+      toInput(normalBefore.data() + 3 * t0, n0);
+      toInput(normalBefore.data() + 3 * t1, n1);
       const double length = std::sqrt(Dot(n0, n0) * Dot(n1, n1));
       if (length > 0.0 && Dot(n0, n1) < ridgeCosine * length)
       {
@@ -974,6 +989,8 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       double n0[3], n1[3];
       Shape(points.GetPoint(a[0]), points.GetPoint(a[1]), points.GetPoint(a[2]), n0);
       Shape(points.GetPoint(c[0]), points.GetPoint(c[1]), points.GetPoint(c[2]), n1);
+      toInput(n0, n0);
+      toInput(n1, n1);
       const double length = std::sqrt(Dot(n0, n0) * Dot(n1, n1));
       if (!(length > 0.0) || Dot(n0, n1) < ridgeCosine * length)
       {
@@ -990,16 +1007,18 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
       {
         continue;
       }
-      double normal[3];
+      double normal[3], old[3];
       const double quality =
         Shape(points.GetPoint(ids[0]), points.GetPoint(ids[1]), points.GetPoint(ids[2]), normal);
-      const double* old = normalBefore.data() + 3 * t;
+      toInput(normal, normal);
+      toInput(normalBefore.data() + 3 * t, old);
       bool flipped = Dot(normal, old) <= 0.0 || quality < this->QualityDropLimit * qualityBefore[t];
       for (int k = 0; k < 3 && !flipped; ++k)
       {
         if (points.Kind[ids[k]] == vtkRemeshPointKind::Interior)
         {
-          const double* hostNormal = host.GetFaceNormal(points.HostFace[ids[k]]);
+          double hostNormal[3];
+          toInput(host.GetFaceNormal(points.HostFace[ids[k]]), hostNormal);
           flipped = Dot(old, hostNormal) > 0.0 && Dot(normal, hostNormal) <= 0.0;
         }
       }

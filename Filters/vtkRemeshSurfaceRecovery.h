@@ -96,6 +96,12 @@ public:
   /// edge's Hermite curve a circular arc (on: circles and spheres to O(h^6)
   /// along edges); off: the plain projection of the edge (length c cos a).
   bool CircleTangents = true;
+  /// Optional, the symmetric map (row-major 3 x 3) from the input's space
+  /// to that of `points` and the host (a stretched mesh, vtkRemeshStretch):
+  /// the checks then compare normals in the input's space (S n), where a
+  /// normal that turns by less than 90 degrees in the squeezed space can
+  /// turn by more. Empty: one space.
+  std::vector<double> Stretch;
 
   /// Repositions `points` (X only) for the triangulation `triangles` (3 ids
   /// per triangle) of the host `host` with its `features` and `patches`.

@@ -15,6 +15,7 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -628,4 +629,57 @@ TEST(SharedData, ShortInnerLinesMergeBesideAPatchMeshedFromItsHostFaces)
   EXPECT_LT(result.Count("MaximumAngle"), 160.0);
   EXPECT_LE(result.Count("LowQualityFraction"), 0.002);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+TEST(SharedData, AStretchedRecoveryJudgesFlipsInTheInputsSpace)
+{
+  // Footbones at d/50 stretched 3 times along x: a quadratic recovery move
+  // turned one triangle's normal by less than 90 degrees in the squeezed
+  // space and by more in the input's (measured: 1 flipped triangle against
+  // the mesh without recovery). The recovery's checks compare normals in
+  // the input's space now: none flips.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("medical/footbones_vtk.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  auto remesh = [&](int mode)
+  {
+    return RemeshWith(input,
+      0.02,
+      [mode](vtkDiscreteSurfaceRemesher* r)
+      {
+        r->SetStretchFactor(3.0);
+        r->SetRecoveryMode(mode);
+      });
+  };
+  const RemeshTestChecks::Run flat = remesh(vtkDiscreteSurfaceRemesher::RECOVERY_NONE);
+  const RemeshTestChecks::Run curved = remesh(vtkDiscreteSurfaceRemesher::RECOVERY_QUADRATIC);
+  ASSERT_EQ(flat.Errors, 0) << flat.Message;
+  ASSERT_EQ(curved.Errors, 0) << curved.Message;
+  ASSERT_EQ(flat.Mesh->GetNumberOfCells(), curved.Mesh->GetNumberOfCells());
+  EXPECT_GT(curved.Count("RecoveryMovedPoints"), 300.0);
+  vtkIdType flips = 0;
+  vtkNew<vtkIdList> a, b;
+  for (vtkIdType c = 0; c < flat.Mesh->GetNumberOfCells(); ++c)
+  {
+    flat.Mesh->GetCellPoints(c, a);
+    curved.Mesh->GetCellPoints(c, b);
+    double n[2][3];
+    for (int m = 0; m < 2; ++m)
+    {
+      vtkPolyData* mesh = m == 0 ? flat.Mesh : curved.Mesh;
+      vtkIdList* ids = m == 0 ? a.Get() : b.Get();
+      double p[3], q[3], r[3], u[3], v[3];
+      mesh->GetPoint(ids->GetId(0), p);
+      mesh->GetPoint(ids->GetId(1), q);
+      mesh->GetPoint(ids->GetId(2), r);
+      vtkMath::Subtract(q, p, u);
+      vtkMath::Subtract(r, p, v);
+      vtkMath::Cross(u, v, n[m]);
+    }
+    flips += vtkMath::Dot(n[0], n[1]) <= 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(flips, 0);
 }
