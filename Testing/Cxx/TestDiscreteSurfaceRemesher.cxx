@@ -1346,6 +1346,58 @@ TEST(DiscreteSurfaceRemesher, StretchedElementsAreLongerAlongTheStretchDirection
   EXPECT_GT(ratio[1], 2.2);
 }
 
+TEST(DiscreteSurfaceRemesher, AStretchTakesSourcesAndFeatureEdgesInTheInputsSpace)
+{
+  // The square (10 x 10 quads, points 0.1 apart) stretched 3 times along x:
+  // a size source at (0.4, 0) and a user line along x = 0.2 (on the
+  // square's points) are where the
+  // input is, not where the squeezed surface has them (x / 3): the source
+  // reaches the surface (no warning) and makes edges of its size there,
+  // and the line matches host edges and becomes one of the mesh.
+  auto square = RemeshTestShapes::OpenSquare(10);
+  vtkNew<vtkPoints> linePoints;
+  vtkNew<vtkCellArray> lineCells;
+  lineCells->InsertNextCell(11);
+  for (int k = 0; k <= 10; ++k)
+  {
+    lineCells->InsertCellPoint(linePoints->InsertNextPoint(0.2, -0.5 + 0.1 * k, 0.0));
+  }
+  vtkNew<vtkPolyData> line;
+  line->SetPoints(linePoints);
+  line->SetLines(lineCells);
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(square);
+  remesher->SetFeatureEdgesData(line);
+  remesher->SetTargetEdgeLength(0.1);
+  remesher->SetStretchFactor(3.0);
+  remesher->AddSizeSource(0.4, 0.0, 0.0, 0.05, 0.02);
+  const auto result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Messages.find("reaches no part"), std::string::npos) << result.Messages;
+  EXPECT_GT(result.Count("SizeDataSources"), 0.0);
+  EXPECT_EQ(result.Count("UnmatchedUserSegments"), 0.0);
+  EXPECT_GT(result.Count("UserEdges"), 0.0);
+  EXPECT_EQ(result.Count("NumberOfPatches"), 2.0);
+  // The shortest edge at the source is near its size across the stretch.
+  double shortest = VTK_DOUBLE_MAX;
+  vtkNew<vtkIdList> cell;
+  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
+  {
+    result.Mesh->GetCellPoints(c, cell);
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      double a[3], b[3];
+      result.Mesh->GetPoint(cell->GetId(k), a);
+      result.Mesh->GetPoint(cell->GetId((k + 1) % 3), b);
+      if (std::hypot(0.5 * (a[0] + b[0]) - 0.4, 0.5 * (a[1] + b[1])) < 0.05)
+      {
+        shortest = std::min(shortest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+      }
+    }
+  }
+  EXPECT_LT(shortest, 0.04);
+}
+
 TEST(DiscreteSurfaceRemesher, AStretchKeepsTheRidgesOfTheInputsSpace)
 {
   // A fold of 35 degrees stretched 3 times along the normal of its plane:
