@@ -20,6 +20,7 @@
 
 #include "vtkMath.h"
 #include "vtkRemeshHostSurface.h"
+#include "vtkRemeshStretch.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -28,16 +29,6 @@
 
 namespace
 {
-//------------------------------------------------------------------------------
-// x <- S x for a symmetric 3 x 3 S (row-major).
-void ApplySymmetric(const double* S, double x[3])
-{
-  const double y[3] = { S[0] * x[0] + S[1] * x[1] + S[2] * x[2],
-    S[3] * x[0] + S[4] * x[1] + S[5] * x[2],
-    S[6] * x[0] + S[7] * x[1] + S[8] * x[2] };
-  std::copy_n(y, 3, x);
-}
-
 struct ClassifyEdges
 {
   const vtkRemeshHostSurface& Host;
@@ -89,8 +80,8 @@ struct ClassifyEdges
           {
             // A normal of the host is S^-T times the input's: the input's
             // is S times the host's (S symmetric).
-            ApplySymmetric(this->Options.Stretch.data(), n0);
-            ApplySymmetric(this->Options.Stretch.data(), n1);
+            vtkRemeshStretch::Apply(this->Options.Stretch, n0);
+            vtkRemeshStretch::Apply(this->Options.Stretch, n1);
             vtkMath::Normalize(n0);
             vtkMath::Normalize(n1);
           }
@@ -311,12 +302,20 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
       inverse.push_back(mi[i / 3][i % 3]);
     }
   }
-  auto toInputSpace = [&](double x[3])
+  // Whether the chain a -> p -> b turns by more than the angle of `cosine`
+  // at p, measured in the input's space.
+  auto turns = [&](vtkIdType a, vtkIdType p, vtkIdType b, double cosine)
   {
-    if (!inverse.empty())
-    {
-      ApplySymmetric(inverse.data(), x);
-    }
+    const double* x = host.GetPoint(p);
+    const double* xa = host.GetPoint(a);
+    const double* xb = host.GetPoint(b);
+    double incoming[3] = { x[0] - xa[0], x[1] - xa[1], x[2] - xa[2] };
+    double outgoing[3] = { xb[0] - x[0], xb[1] - x[1], xb[2] - x[2] };
+    vtkRemeshStretch::Apply(inverse, incoming); // no-op when empty
+    vtkRemeshStretch::Apply(inverse, outgoing);
+    vtkMath::Normalize(incoming);
+    vtkMath::Normalize(outgoing);
+    return vtkMath::Dot(incoming, outgoing) < cosine;
   };
   // The point TurnScale along the chain of feature edges from v over
   // `edge` (not past a vertex of fewer or more than two feature edges, of
@@ -354,16 +353,7 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
     {
       return true; // a loop shorter than twice the scale: keep what turns
     }
-    const double* p = host.GetPoint(v);
-    const double* a = host.GetPoint(back);
-    const double* b = host.GetPoint(ahead);
-    double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
-    double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
-    toInputSpace(incoming);
-    toInputSpace(outgoing);
-    vtkMath::Normalize(incoming);
-    vtkMath::Normalize(outgoing);
-    return vtkMath::Dot(incoming, outgoing) < cosine;
+    return turns(back, v, ahead, cosine);
   };
 
   // 3. Corners.
@@ -391,16 +381,7 @@ vtkRemeshFeatures vtkRemeshFeatureDetection::Execute(const vtkRemeshHostSurface&
       {
         reasons |= vtkRemeshCornerKindChange;
       }
-      const double* p = host.GetPoint(v);
-      const double* a = host.GetPoint(otherEnd(edges[0], v));
-      const double* b = host.GetPoint(otherEnd(edges[1], v));
-      double incoming[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
-      double outgoing[3] = { b[0] - p[0], b[1] - p[1], b[2] - p[2] };
-      toInputSpace(incoming);
-      toInputSpace(outgoing);
-      vtkMath::Normalize(incoming);
-      vtkMath::Normalize(outgoing);
-      if (vtkMath::Dot(incoming, outgoing) < cosineCornerAngle &&
+      if (turns(otherEnd(edges[0], v), v, otherEnd(edges[1], v), cosineCornerAngle) &&
           (!(this->TurnScale > 0.0) || TurnsAtScale(v, edges, cosineCornerAngle)))
       {
         reasons |= vtkRemeshCornerTurn;

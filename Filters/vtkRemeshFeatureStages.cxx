@@ -273,8 +273,7 @@ vtkIdType vtkRemeshFeatureStages::MeasureTurnsOver(double length)
   }
   const vtkIdType before = this->Features.NumberOfCorners;
   this->TurnScale = length;
-  this->Features = this->DetectFeatures(this->Suppressed);
-  this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
+  this->Redetect();
   return before - this->Features.NumberOfCorners;
 }
 
@@ -293,10 +292,16 @@ vtkIdType vtkRemeshFeatureStages::Suppress(const std::vector<char>& edges)
   }
   if (more > 0)
   {
-    this->Features = this->DetectFeatures(this->Suppressed);
-    this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
+    this->Redetect();
   }
   return more;
+}
+
+//------------------------------------------------------------------------------
+void vtkRemeshFeatureStages::Redetect()
+{
+  this->Features = this->DetectFeatures(this->Suppressed);
+  this->Patches = vtkRemeshPatchRecovery().Execute(this->Host, this->Features);
 }
 
 //------------------------------------------------------------------------------

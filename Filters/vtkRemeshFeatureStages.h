@@ -117,6 +117,8 @@ private:
   /// `Suppressed` gets the ridge edges flagged in `edges`, and features and
   /// patches are found again; returns the edges newly suppressed.
   vtkIdType Suppress(const std::vector<char>& edges);
+  /// Features and patches found again with the current settings.
+  void Redetect();
 
   // Kept from Execute for SuppressSmallPatches.
   std::vector<int> FaceRegions;

@@ -77,17 +77,10 @@ vtkSmartPointer<vtkPolyData> vtkRemeshStretch::Mapped(vtkPolyData* surface,
   }
   // In double precision whatever the input's (mapped back, the points
   // then lie on the input's facets to rounding).
-  vtkPoints* from = surface->GetPoints();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(from->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < from->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    from->GetPoint(i, x);
-    Apply(map, x);
-    points->SetPoint(i, x);
-  }
+  points->GetData()->DeepCopy(surface->GetPoints()->GetData()); // converts to double
+  this->MapInPlace(points, map);
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->ShallowCopy(surface);
   copy->SetPoints(points);

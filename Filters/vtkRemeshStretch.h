@@ -21,7 +21,6 @@
 #include "vtkDiscreteSurfaceRemesherFiltersModule.h" // for export macro
 #include "vtkSmartPointer.h"                         // for vtkSmartPointer
 
-#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class vtkPoints;

@@ -77,6 +77,7 @@
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshMoveGuard.h"
+#include "vtkRemeshStretch.h"
 
 #include <algorithm>
 #include <array>
@@ -887,16 +888,8 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
   // Normals compared in the input's space (S n; `in` may be `out`).
   auto toInput = [this](const double* in, double out[3])
   {
-    const double x[3] = { in[0], in[1], in[2] };
-    std::copy(x, x + 3, out);
-    if (this->Stretch.size() == 9)
-    {
-      const double* S = this->Stretch.data();
-      for (int r = 0; r < 3; ++r)
-      {
-        out[r] = S[3 * r] * x[0] + S[3 * r + 1] * x[1] + S[3 * r + 2] * x[2];
-      }
-    }
+    std::copy_n(in, 3, out);                     // in == out is fine
+    vtkRemeshStretch::Apply(this->Stretch, out); // no-op when empty
   };
   const std::size_t numberOfTriangles = triangles.size() / 3;
   std::vector<double> qualityBefore(numberOfTriangles);

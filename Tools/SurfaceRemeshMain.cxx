@@ -154,6 +154,27 @@ struct Options
 }
 
 //------------------------------------------------------------------------------
+// True if `text` is exactly `count` finite numbers separated by commas,
+// stored in `values`.
+bool ParseNumberList(const std::string& text, double* values, int count)
+{
+  std::stringstream stream(text);
+  std::string item;
+  int k = 0;
+  while (std::getline(stream, item, ','))
+  {
+    char* end = nullptr;
+    const double number = std::strtod(item.c_str(), &end);
+    if (k == count || item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(number))
+    {
+      return false;
+    }
+    values[k++] = number;
+  }
+  return k == count;
+}
+
+//------------------------------------------------------------------------------
 double ParseNumber(const std::string& option, const std::string& text, double low, double high)
 {
   char* end = nullptr;
@@ -295,21 +316,7 @@ Options ParseArguments(int argc, char* argv[])
       // X,Y,Z,RADIUS,SIZE
       const std::string text = value();
       std::array<double, 5> source{};
-      std::stringstream stream(text);
-      std::string item;
-      int k = 0;
-      while (std::getline(stream, item, ',') && k < 6)
-      {
-        char* end = nullptr;
-        const double number = std::strtod(item.c_str(), &end);
-        if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(number) || k > 4)
-        {
-          k = 6;
-          break;
-        }
-        source[k++] = number;
-      }
-      if (k != 5 || source[3] < 0.0 || !(source[4] > 0.0))
+      if (!ParseNumberList(text, source.data(), 5) || source[3] < 0.0 || !(source[4] > 0.0))
       {
         BadUsage(
           "--size-source needs X,Y,Z,RADIUS,SIZE (radius >= 0, size > 0), got '" + text + "'");
@@ -327,23 +334,9 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--stretch-direction")
     {
       const std::string text = value();
-      std::stringstream stream(text);
-      std::string item;
-      int k = 0;
-      bool ok = true;
-      while (std::getline(stream, item, ','))
-      {
-        char* end = nullptr;
-        const double number = std::strtod(item.c_str(), &end);
-        ok = ok && k < 3 && !item.empty() && end != item.c_str() && *end == '\0' &&
-             std::isfinite(number);
-        if (ok)
-        {
-          options.StretchDirection[k++] = number;
-        }
-      }
       const auto& d = options.StretchDirection;
-      if (!ok || k != 3 || d[0] * d[0] + d[1] * d[1] + d[2] * d[2] == 0.0)
+      if (!ParseNumberList(text, options.StretchDirection.data(), 3) ||
+          d[0] * d[0] + d[1] * d[1] + d[2] * d[2] == 0.0)
       {
         BadUsage("--stretch-direction needs X,Y,Z, not all 0, got '" + text + "'");
       }

@@ -77,6 +77,18 @@ vtkSmartPointer<vtkPolyData> Parametric(vtkParametricFunction* function, int u, 
   return source->GetOutput();
 }
 
+// The distinct values of the cell array "Region" of `mesh` (none without it).
+std::set<double> RegionLabels(vtkPolyData* mesh)
+{
+  std::set<double> labels;
+  vtkDataArray* region = mesh->GetCellData()->GetArray("Region");
+  for (vtkIdType c = 0; region && c < mesh->GetNumberOfCells(); ++c)
+  {
+    labels.insert(region->GetTuple1(c));
+  }
+  return labels;
+}
+
 long EulerCharacteristic(vtkPolyData* mesh)
 {
   std::set<std::pair<vtkIdType, vtkIdType>> edges;
@@ -781,14 +793,8 @@ TEST(DiscreteSurfaceRemesher, TheCornersOfALineFarShorterThanTheMeshBecomeOnePoi
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
     EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
     EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
-    std::set<double> regions;
-    auto* region = result.Mesh->GetCellData()->GetArray("Region");
-    ASSERT_NE(region, nullptr);
-    for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-    {
-      regions.insert(region->GetTuple1(c));
-    }
-    EXPECT_EQ(regions.size(), 3u);
+    ASSERT_NE(result.Mesh->GetCellData()->GetArray("Region"), nullptr);
+    EXPECT_EQ(RegionLabels(result.Mesh).size(), 3u);
     if (length == 0.0)
     {
       EXPECT_EQ(result.Count("CollapsedShortLines"), 0.0);
@@ -832,14 +838,8 @@ TEST(DiscreteSurfaceRemesher, TwoShortLinesInARowBothMerge)
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
   EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
   EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
-  std::set<double> regions;
-  auto* region = result.Mesh->GetCellData()->GetArray("Region");
-  ASSERT_NE(region, nullptr);
-  for (vtkIdType c = 0; c < result.Mesh->GetNumberOfCells(); ++c)
-  {
-    regions.insert(region->GetTuple1(c));
-  }
-  EXPECT_EQ(regions.size(), 4u);
+  ASSERT_NE(result.Mesh->GetCellData()->GetArray("Region"), nullptr);
+  EXPECT_EQ(RegionLabels(result.Mesh).size(), 4u);
   // Every output point stays away from A and C but for the merged one at B.
   for (vtkIdType p = 0; p < result.Mesh->GetNumberOfPoints(); ++p)
   {
