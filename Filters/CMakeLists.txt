@@ -29,6 +29,7 @@ set(private_classes
   vtkRemeshStretch
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery
+  vtkRemeshSurfaceTurns
   vtkRemeshTriangleGrid)
 
 set(private_headers

@@ -5,7 +5,7 @@
 #include "vtkMath.h"
 #include "vtkRemeshHostSurface.h"
 #include "vtkRemeshSizingField.h"
-#include "vtkRemeshUnionFind.h"
+#include "vtkRemeshSurfaceTurns.h"
 #include "vtkRemeshVector.h"
 
 #include <algorithm>
@@ -13,7 +13,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numeric>
 #include <queue>
 #include <unordered_map>
 #include <unordered_set>
@@ -21,10 +20,6 @@
 namespace
 {
 using Vec = vtkRemeshVector;
-
-/// Faces in a group from which it averages a scan's noise (fewer: the
-/// facets of a coarse tessellation, whose turns are the geometry).
-constexpr int FineGroup = 4;
 
 /// The grid while it is built: cells h/2 wide, nodes at their corners.
 class GridBuilder
@@ -129,94 +124,19 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
       addSource(a + (b - a) * (static_cast<double>(k) / n), ratio, count);
     }
   };
-  auto isLineEdge = [&](vtkIdType e)
-  {
-    const vtkIdType line = features.EdgeLine[e];
-    return line >= 0 && (pruned.empty() || !pruned[line]);
-  };
-
   // 1. Curvature inside patches, between groups of faces (per cell, patch
   // and edge-connected piece).
   const double turn = vtkMath::RadiansFromDegrees(this->TurnAngle);
   const double surfaceChord = this->SurfaceChordTolerance;
   if (turn > 0.0 || surfaceChord > 0.0)
   {
-    std::vector<vtkIdType> parent(numberOfFaces);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<std::uint64_t> faceCell(numberOfFaces);
-    std::vector<Vec> centroid(numberOfFaces);
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
+    for (const vtkRemeshSurfaceTurns::Turn& bend :
+      vtkRemeshSurfaceTurns::Execute(host, features, patches, pruned, builder.Grid->Origin, cell)
+        .Turns)
     {
-      Vec x(0, 0, 0);
-      for (int k = 0; k < 3; ++k)
-      {
-        x = x + Vec(host.GetPoint(host.Triangles[3 * f + k])) * (1.0 / 3.0);
-      }
-      centroid[f] = x;
-      long ijk[3];
-      builder.CellOf(&x.x, ijk);
-      faceCell[f] = vtkRemeshSizeGrid::Key(ijk[0], ijk[1], ijk[2]);
-    }
-    auto smoothPair = [&](vtkIdType e, vtkIdType& f, vtkIdType& g)
-    {
-      if (isLineEdge(e) || host.EdgeFaces.GetRowSize(e) != 2)
-      {
-        return false;
-      }
-      f = host.EdgeFaces.GetRow(e)[0];
-      g = host.EdgeFaces.GetRow(e)[1];
-      return patches.FacePatch[f] == patches.FacePatch[g];
-    };
-    for (vtkIdType e = 0; e < host.GetNumberOfEdges(); ++e)
-    {
-      vtkIdType f, g;
-      if (smoothPair(e, f, g) && faceCell[f] == faceCell[g])
-      {
-        parent[vtkRemeshFindRoot(parent, f)] = vtkRemeshFindRoot(parent, g);
-      }
-    }
-    std::vector<Vec> normal(numberOfFaces, Vec(0, 0, 0)), where(numberOfFaces, Vec(0, 0, 0));
-    std::vector<double> area(numberOfFaces, 0.0);
-    std::vector<int> members(numberOfFaces, 0);
-    for (vtkIdType f = 0; f < numberOfFaces; ++f)
-    {
-      const vtkIdType root = vtkRemeshFindRoot(parent, f);
-      ++members[root];
-      const double a = host.FaceAreas[f];
-      normal[root] = normal[root] + Vec(host.GetFaceNormal(f)) * a;
-      where[root] = where[root] + centroid[f] * a;
-      area[root] += a;
-    }
-    for (vtkIdType e = 0; e < host.GetNumberOfEdges(); ++e)
-    {
-      vtkIdType f, g;
-      if (!smoothPair(e, f, g))
-      {
-        continue;
-      }
-      f = vtkRemeshFindRoot(parent, f);
-      g = vtkRemeshFindRoot(parent, g);
-      if (f == g || !(area[f] > 0.0) || !(area[g] > 0.0))
-      {
-        continue;
-      }
-      const Vec m = normal[f].Unit(), n = normal[g].Unit();
-      const double phi = std::acos(std::max(-1.0, std::min(1.0, m.Dot(n))));
-      // The turn happens over twice the distance from the edge to the nearer
-      // group (a narrow strip between wide facets, as round a thin part's
-      // nose, turns over its own width). Groups of many faces (a fine scan)
-      // say little over less than half a cell: their noise.
-      const Vec a(host.GetPoint(host.Edges[e][0])), b(host.GetPoint(host.Edges[e][1]));
-      const Vec middle = (a + b) * 0.5;
-      const double nearest = 2.0 *
-        std::min((where[f] * (1.0 / area[f]) - middle).Norm(),
-          (where[g] * (1.0 / area[g]) - middle).Norm());
-      const bool fine = members[f] >= FineGroup || members[g] >= FineGroup;
-      const double d = std::max(fine ? 0.5 * cell : 1e-3 * cell, nearest);
-      if (!(phi > 0.0))
-      {
-        continue;
-      }
+      const Vec a(host.GetPoint(host.Edges[bend.Edge][0]));
+      const Vec b(host.GetPoint(host.Edges[bend.Edge][1]));
+      const double phi = bend.Angle, d = bend.Distance;
       double ratio = turn > 0.0 ? turn * d / (phi * h) : 1.0;
       if (surfaceChord > 0.0)
       {
