@@ -30,7 +30,8 @@ set(private_classes
   vtkRemeshSurfaceOutput
   vtkRemeshSurfaceRecovery
   vtkRemeshSurfaceTurns
-  vtkRemeshTriangleGrid)
+  vtkRemeshTriangleGrid
+  vtkRemeshVisibility)
 
 set(private_headers
   vtkRemeshEdgeSet.h

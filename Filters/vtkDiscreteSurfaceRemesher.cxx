@@ -34,6 +34,7 @@
 #include "vtkRemeshStretch.h"
 #include "vtkRemeshSurfaceOutput.h"
 #include "vtkRemeshSurfaceRecovery.h"
+#include "vtkRemeshVisibility.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
@@ -491,8 +492,11 @@ int vtkDiscreteSurfaceRemesher::RequestData(vtkInformation* vtkNotUsed(request),
     locators.back()->WalkAcceptance = 0.5 * h;
     locators.back()->EdgeLine = &stages.Features.EdgeLine;
   }
+  vtkRemeshVisibility visibility;
+  visibility.Build(host, stages.Features, patches, prunedLines, h);
   vtkRemeshPatchMeshing meshing;
   meshing.MinimumAngle = this->MinimumAngle;
+  meshing.Visibility = &visibility;
   vtkRemeshPatchMeshing::Result meshed;
   vtkIdType shortLineRetries = 0;
   struct PatchWarning

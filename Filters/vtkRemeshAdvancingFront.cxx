@@ -14,7 +14,9 @@
  *   F6  desired size h(m), radius r = clamp(h, 0.55 L, 2 L), ideal point
  *       p = m + d sqrt(r^2 - L^2 / 4), projected onto the patch;
  *   F7  candidates: front points within 1.5-3 r of p that lie on the left of
- *       the side, whose normal is within the angle of visibility of n (a line
+ *       the side, whose normal is within the angle of visibility of n (§4.3,
+ *       vtkRemeshVisibility: 70 degrees, up to 75 where the surface curves
+ *       by more over the search's reach, 85 on the relaxed tries; a line
  *       point, with a normal per side: unless every host face touching it
  *       turns more than 120 degrees from n, as across a thin part's sharp
  *       edge) and that are near the tangent plane; the close ones before
@@ -49,6 +51,7 @@
 #include "vtkRemeshHostLocator.h"
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshVector.h"
+#include "vtkRemeshVisibility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -365,6 +368,7 @@ private:
   double CosSmallest[Levels]; ///< cosine of the smallest angle allowed per level
   double CosLargest[Levels];  ///< cosine of the largest angle allowed per level
   double LongestSide = 0.0;   ///< of all sides ever filed (sides are filed by midpoint)
+  double CosCheckVisible = 0.0; ///< the angle of visibility of Valid()'s checks (TrySide)
 
   std::vector<Local> Locals;
   // Global -> local point: the points this front makes are numbered on from
@@ -1196,7 +1200,7 @@ bool Front::Valid(int a,
       });
   }
   this->Work += static_cast<double>(this->ScratchPoints.size() + this->ScratchSides.size());
-  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
+  const double cosVisible = this->CosCheckVisible;
   auto visible = [&](int p)
   {
     const Local& q = this->Locals[p];
@@ -1516,12 +1520,22 @@ bool Front::TrySide(int side)
 
   // F7: candidates among the front points.
   const double search = LevelSearch[level] * r;
+  // F7: the angle of visibility (§4.3). Candidates face within the angle
+  // that the surface's curvature there allows over the search's reach; the
+  // checks of a candidate's triangle see the front points and sides within
+  // at least the fixed angle of the level (a tighter angle there would hide
+  // sides the triangle might cross).
+  const double fixedAngle = level < 3 ? 70.0 : 85.0;
+  const double visibleAngle = this->Options.Visibility
+                                ? this->Options.Visibility->Angle(mid.Face, search + r, level >= 3)
+                                : fixedAngle;
+  this->CosCheckVisible = std::cos(vtkMath::RadiansFromDegrees(std::max(visibleAngle, fixedAngle)));
   // Everything a candidate's checks may look at: the points within the
   // search, and what lies within half a size of any candidate triangle.
   this->GatherPoints(ideal, search + 0.5 * r, search);
   std::vector<Candidate>& candidates = this->Candidates;
   candidates.clear();
-  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(level < 3 ? 70.0 : 85.0));
+  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(visibleAngle));
   const double cosAway = std::cos(vtkMath::RadiansFromDegrees(120.0));
   for (int p : this->NearPoints)
   {
@@ -1585,7 +1599,7 @@ bool Front::TrySide(int side)
       // fold faces away from the side: not a point of this front's surface.
       Vec normal;
       this->Locator.Normal(projected.Face, projected.Bary, &normal.x);
-      projectedValid = normal.Dot(n) > cosVisible;
+      projectedValid = normal.Dot(n) > this->CosCheckVisible;
     }
     if (projectedValid && this->Valid(s.A, s.B, -1, x, n, t, d, m, r, level, side))
     {

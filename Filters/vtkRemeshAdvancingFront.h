@@ -36,6 +36,7 @@
 class vtkRemeshEdgeSet;
 class vtkRemeshHostLocator;
 class vtkRemeshSizingField;
+class vtkRemeshVisibility;
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshAdvancingFront
 {
@@ -108,6 +109,9 @@ public:
   /// turning such a triangle over, a fold. vtkRemeshPatchMeshing runs the
   /// front without this where it cannot close with it.
   bool RejectTurnedLineTriangles = true;
+  /// The angle of visibility from the host's curvature (§4.3), or null for
+  /// a fixed one (70 degrees on the first tries, 85 on the relaxed ones).
+  const vtkRemeshVisibility* Visibility = nullptr;
   /// If set, called every 1024 triangles with the fraction of the triangles
   /// the patch's area asks for that are made (below 1); returning true stops
   /// the front, and Execute() fails with the message "aborted".

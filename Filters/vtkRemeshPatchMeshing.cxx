@@ -238,6 +238,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   const vtkRemeshSizingField& size,
   long euler,
   double minimumAngle,
+  const vtkRemeshVisibility* visibility,
   vtkRemeshMeshPoints& points,
   std::vector<vtkIdType>& triangles,
   vtkRemeshAdvancingFront::Counts& frontCounts,
@@ -373,6 +374,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       attemptSize.TargetSize *= sizeScale[attempt];
       vtkRemeshAdvancingFront advancing;
       advancing.MinimumAngle = minimumAngle * angleScale[attempt];
+      advancing.Visibility = visibility;
       advancing.Patch = patch;
       advancing.ExpectedEulerCharacteristic = euler;
       advancing.TakenEdges = &taken;
@@ -625,6 +627,7 @@ struct PatchMeshing
   const vtkRemeshLinePoints& LinePoints;
   const vtkRemeshSizingField& Size;
   double MinimumAngle;
+  const vtkRemeshVisibility* Visibility;
   std::vector<long> Euler; ///< per patch, V - E + F on the host
 
   vtkRemeshPatchMeshing::Result Out; ///< counts added up in patch order
@@ -796,6 +799,7 @@ private:
       this->Size,
       this->Euler[patch],
       this->MinimumAngle,
+      this->Visibility,
       points,
       mesh.Triangles,
       mesh.Front,
@@ -864,7 +868,13 @@ vtkRemeshPatchMeshing::Result vtkRemeshPatchMeshing::Execute(const vtkRemeshHost
   const std::function<bool(double)>& progress,
   const std::function<void(vtkIdType, const std::string&, bool)>& warn) const
 {
-  PatchMeshing meshing{ host, features, patches, linePoints, size, this->MinimumAngle,
+  PatchMeshing meshing{ host,
+    features,
+    patches,
+    linePoints,
+    size,
+    this->MinimumAngle,
+    this->Visibility,
     PatchEulerCharacteristics(host, patches) };
   const vtkRemeshStatus status =
     meshing.Execute(locators, points, triangles, trianglePatch, progress, warn);

@@ -37,12 +37,16 @@
 class vtkRemeshHostLocator;
 class vtkRemeshHostSurface;
 class vtkRemeshSizingField;
+class vtkRemeshVisibility;
 
 class VTKDISCRETESURFACEREMESHERFILTERS_EXPORT vtkRemeshPatchMeshing
 {
 public:
   /// Smallest angle (degrees) of a new triangle on a side's first try.
   double MinimumAngle = 30.0;
+  /// The fronts' angle of visibility from the curvature, or null for a
+  /// fixed one (vtkRemeshAdvancingFront::Visibility).
+  const vtkRemeshVisibility* Visibility = nullptr;
 
   struct Result
   {

@@ -35,6 +35,7 @@ set(test_sources
   Cxx/TestRemeshStretch.cxx
   Cxx/TestRemeshSurfaceRecovery.cxx
   Cxx/TestRemeshTriangleGrid.cxx
+  Cxx/TestRemeshVisibility.cxx
   Cxx/TestSharedData.cxx
   Cxx/TestSurfaceFeatureRecovery.cxx)
 

@@ -329,10 +329,12 @@ TEST(SharedData, APatchMeshWhoseTrianglesCrossIsRefusedOrNamed)
   {
     return; // skipped or failed
   }
+  // At h = d/83: at d/100 the front has closed without crossing since the
+  // angle of visibility follows the curvature (vtkRemeshVisibility).
   const RemeshTestChecks::Run result =
-    RemeshWith(input, 0.01, [](vtkDiscreteSurfaceRemesher* r) { r->SetDanglingLineLength(0.0); });
+    RemeshWith(input, 0.012, [](vtkDiscreteSurfaceRemesher* r) { r->SetDanglingLineLength(0.0); });
   ASSERT_EQ(result.Errors, 0) << result.Message;
-  EXPECT_GE(result.Count("IntersectingPatchMeshes"), 1.0); // measured 2
+  EXPECT_GE(result.Count("IntersectingPatchMeshes"), 1.0); // measured 1
   std::set<vtkIdType> named;
   const std::string kept = "intersecting triangles is kept";
   for (std::size_t at = result.Messages.find(kept); at != std::string::npos;
