@@ -25,8 +25,10 @@
  *       angles within the current bounds (the new point on a line side
  *       shorter than 0.57 r, whose ideal apex is below 33 degrees, down
  *       to 0.9 of that apex), its new sides cross no front side and
- *       it holds no front point, all in 2D in the frame (t, d); a new point
- *       must also keep 0.5 r from front points and 0.3 r from front sides;
+ *       it holds no front point, and no new side passes within 2% of its
+ *       length of a front point joined to both its ends (a chord past the
+ *       middle of a short stretch of front), all in 2D in the frame (t, d);
+ *       a new point must also keep 0.5 r from front points and 0.3 r from front sides;
  *       the triangle must lie near the host and face along its normal at its
  *       centroid, and overlap no triangle already made (a front that slipped
  *       past an unseen one round a tight bend must not mesh a region twice),
@@ -292,6 +294,8 @@ private:
     return it != this->BoundaryLocals.end() ? it->second : -1;
   }
   /// The live side (a, b), or -1.
+  /// True if a live side joins local points a and b, either way.
+  bool Joined(int a, int b) const { return this->FindSide(a, b) >= 0 || this->FindSide(b, a) >= 0; }
   int FindSide(int a, int b) const
   {
     for (int id = this->Locals[a].FirstOut; id >= 0; id = this->Sides[id].NextOut)
@@ -1221,9 +1225,18 @@ bool Front::Valid(int a,
       return false;
     }
     // A front point on a new side (a slit's middle point under a chord
-    // between its ends): the side would pass through it.
-    if (!isNew &&
-        (SegmentDistance(q, a2, c2) < 1e-3 * scale || SegmentDistance(q, c2, b2) < 1e-3 * scale))
+    // between its ends): the side would pass through it. Where the point
+    // is joined by live sides to both ends of the new side, as the middle
+    // point of a short line segment, nearly on the new side is enough: the
+    // chord would pass it by, and the fronts on both sides of it then
+    // leave the line's sides open (a scan at h = d/400).
+    auto passes = [&](const P2& from, const P2& to, int end0, int end1)
+    {
+      const double distance = SegmentDistance(q, from, to);
+      return distance < 1e-3 * scale ||
+             (distance < 0.02 * scale && this->Joined(p, end0) && this->Joined(p, end1));
+    };
+    if (!isNew && (passes(a2, c2, a, c) || passes(c2, b2, c, b)))
     {
       return false;
     }

@@ -236,6 +236,32 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
   EXPECT_GT(chord.Count("MeanQuality"), 0.96);
 }
 
+TEST(SharedData, NoChordPassesALinePointByOnTheFirstTry)
+{
+  // A chord between two front points that passes within 2% of its length
+  // of a third one joined to both by live sides (the middle point of a
+  // short stretch of front: on a scan at d/400, a line point 0.2% off the
+  // chord) passes that point by; the fronts on both sides of it then left
+  // those sides open. Before, only a chord within 0.1% of its length of a
+  // front point was refused, and the aorta at d/50 was meshed again three
+  // times, the last time at 0.85 of the size (measured: 4192 triangles,
+  // 96.4% of edges in the band). Now the first try closes (measured: 3054
+  // triangles, 99.8%).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("medical/aorta_vmtk.vtp", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("FrontPatchRetries"), 0.0);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.99);
+  EXPECT_GT(result.Count("MeanQuality"), 0.985);
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
 {
   // The camel head scan is one patch with noisy ridges inside it. The front
