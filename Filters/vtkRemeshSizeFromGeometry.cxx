@@ -98,12 +98,7 @@ std::shared_ptr<const vtkRemeshSizeGrid> vtkRemeshSizeFromGeometry::Execute(
     return nullptr;
   }
   // Cells h/2 wide, fewer than 2^21 - 8 along any axis (the grid's keys).
-  double extent = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    extent = std::max(extent, host.Bounds[2 * c + 1] - host.Bounds[2 * c]);
-  }
-  const double cell = std::max(0.5 * h, extent / 2.0e6);
+  const double cell = vtkRemeshSurfaceTurns::CellWidth(host, h);
   const double floor = std::max(1e-3, std::min(1.0, this->Floor));
   GridBuilder builder(host.Bounds, cell);
   std::vector<std::pair<Vec, double>> sources;

@@ -20,6 +20,17 @@ constexpr int FineGroup = 4;
 } // namespace
 
 //------------------------------------------------------------------------------
+double vtkRemeshSurfaceTurns::CellWidth(const vtkRemeshHostSurface& host, double h)
+{
+  double extent = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    extent = std::max(extent, host.Bounds[2 * c + 1] - host.Bounds[2 * c]);
+  }
+  return std::max(0.5 * h, extent / 2.0e6);
+}
+
+//------------------------------------------------------------------------------
 vtkRemeshSurfaceTurns::Result vtkRemeshSurfaceTurns::Execute(const vtkRemeshHostSurface& host,
   const vtkRemeshFeatures& features,
   const vtkRemeshPatches& patches,

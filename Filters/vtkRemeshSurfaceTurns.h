@@ -45,6 +45,10 @@ public:
     std::vector<vtkIdType> FaceGroup; ///< per host face: the face that names its group
   };
 
+  /// The cell width for target size h: h/2, or wider where the host spans
+  /// more than 2^21 - 8 such cells along an axis (the grid keys' limit).
+  static double CellWidth(const vtkRemeshHostSurface& host, double h);
+
   /// Cells `cell` wide from `origin`; `pruned` flags lines that are no
   /// longer features (may be empty): their edges are compared across.
   static Result Execute(const vtkRemeshHostSurface& host,

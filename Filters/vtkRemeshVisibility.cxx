@@ -21,12 +21,7 @@ void vtkRemeshVisibility::Build(const vtkRemeshHostSurface& host,
   {
     return;
   }
-  double extent = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    extent = std::max(extent, host.Bounds[2 * c + 1] - host.Bounds[2 * c]);
-  }
-  const double cell = std::max(0.5 * h, extent / 2.0e6);
+  const double cell = vtkRemeshSurfaceTurns::CellWidth(host, h);
   const double origin[3] = { host.Bounds[0], host.Bounds[2], host.Bounds[4] };
   const vtkRemeshSurfaceTurns::Result turns =
     vtkRemeshSurfaceTurns::Execute(host, features, patches, pruned, origin, cell);
