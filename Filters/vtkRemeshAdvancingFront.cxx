@@ -294,8 +294,6 @@ private:
     return it != this->BoundaryLocals.end() ? it->second : -1;
   }
   /// The live side (a, b), or -1.
-  /// True if a live side joins local points a and b, either way.
-  bool Joined(int a, int b) const { return this->FindSide(a, b) >= 0 || this->FindSide(b, a) >= 0; }
   int FindSide(int a, int b) const
   {
     for (int id = this->Locals[a].FirstOut; id >= 0; id = this->Sides[id].NextOut)
@@ -307,6 +305,8 @@ private:
     }
     return -1;
   }
+  /// True if a live side joins local points a and b, either way.
+  bool Joined(int a, int b) const { return this->FindSide(a, b) >= 0 || this->FindSide(b, a) >= 0; }
   /// The live sides in the order they were made.
   std::vector<int> LiveSideIds() const
   {
@@ -372,7 +372,7 @@ private:
   double CosSmallest[Levels]; ///< cosine of the smallest angle allowed per level
   double CosLargest[Levels];  ///< cosine of the largest angle allowed per level
   double LongestSide = 0.0;   ///< of all sides ever filed (sides are filed by midpoint)
-  double CosCheckVisible = 0.0; ///< the angle of visibility of Valid()'s checks (TrySide)
+  double CosVisible = 0.0;    ///< of the current side's angle of visibility (TrySide)
 
   std::vector<Local> Locals;
   // Global -> local point: the points this front makes are numbered on from
@@ -1204,7 +1204,7 @@ bool Front::Valid(int a,
       });
   }
   this->Work += static_cast<double>(this->ScratchPoints.size() + this->ScratchSides.size());
-  const double cosVisible = this->CosCheckVisible;
+  const double cosVisible = this->CosVisible;
   auto visible = [&](int p)
   {
     const Local& q = this->Locals[p];
@@ -1533,22 +1533,23 @@ bool Front::TrySide(int side)
 
   // F7: candidates among the front points.
   const double search = LevelSearch[level] * r;
-  // F7: the angle of visibility (§4.3). Candidates face within the angle
-  // that the surface's curvature there allows over the search's reach; the
-  // checks of a candidate's triangle see the front points and sides within
-  // at least the fixed angle of the level (a tighter angle there would hide
-  // sides the triangle might cross).
-  const double fixedAngle = level < 3 ? 70.0 : 85.0;
-  const double visibleAngle = this->Options.Visibility
-                                ? this->Options.Visibility->Angle(mid.Face, search + r, level >= 3)
-                                : fixedAngle;
-  this->CosCheckVisible = std::cos(vtkMath::RadiansFromDegrees(std::max(visibleAngle, fixedAngle)));
+  // F7: the angle of visibility (§4.3): candidates, and the front points
+  // and sides the checks of a candidate's triangle see, face within the
+  // angle that the surface's curvature there allows over the search's
+  // reach, never below the level's floor (a tighter angle would hide sides
+  // the triangle might cross). Without Options.Visibility, an unbuilt one:
+  // the floor everywhere.
+  static const vtkRemeshVisibility flat;
+  const vtkRemeshVisibility& visibility =
+    this->Options.Visibility ? *this->Options.Visibility : flat;
+  this->CosVisible =
+    std::cos(vtkMath::RadiansFromDegrees(visibility.Angle(mid.Face, search + r, level >= 3)));
   // Everything a candidate's checks may look at: the points within the
   // search, and what lies within half a size of any candidate triangle.
   this->GatherPoints(ideal, search + 0.5 * r, search);
   std::vector<Candidate>& candidates = this->Candidates;
   candidates.clear();
-  const double cosVisible = std::cos(vtkMath::RadiansFromDegrees(visibleAngle));
+  const double cosVisible = this->CosVisible;
   const double cosAway = std::cos(vtkMath::RadiansFromDegrees(120.0));
   for (int p : this->NearPoints)
   {
@@ -1612,7 +1613,7 @@ bool Front::TrySide(int side)
       // fold faces away from the side: not a point of this front's surface.
       Vec normal;
       this->Locator.Normal(projected.Face, projected.Bary, &normal.x);
-      projectedValid = normal.Dot(n) > this->CosCheckVisible;
+      projectedValid = normal.Dot(n) > cosVisible;
     }
     if (projectedValid && this->Valid(s.A, s.B, -1, x, n, t, d, m, r, level, side))
     {

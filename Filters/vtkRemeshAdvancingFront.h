@@ -110,7 +110,8 @@ public:
   /// front without this where it cannot close with it.
   bool RejectTurnedLineTriangles = true;
   /// The angle of visibility from the host's curvature (§4.3), or null for
-  /// a fixed one (70 degrees on the first tries, 85 on the relaxed ones).
+  /// a fixed one (an unbuilt vtkRemeshVisibility's: 70 degrees on the first
+  /// tries, 85 on the relaxed ones).
   const vtkRemeshVisibility* Visibility = nullptr;
   /// If set, called every 1024 triangles with the fraction of the triangles
   /// the patch's area asks for that are made (below 1); returning true stops
