@@ -28,10 +28,11 @@
  *       it holds no front point, and no new side passes within 2% of its
  *       length of a front point joined to both its ends (a chord past the
  *       middle of a short stretch of front), all in 2D in the frame (t, d);
- *       a new point must also keep 0.5 r from front points and 0.3 r from front sides;
- *       the triangle must lie near the host and face along its normal at its
- *       centroid, and overlap no triangle already made (a front that slipped
- *       past an unseen one round a tight bend must not mesh a region twice),
+ *       a new point must also keep 0.5 r from front points and 0.3 r
+ *       from front sides; the triangle must lie near the host and face
+ *       along its normal at its centroid, and overlap no triangle already
+ *       made (a front that slipped past an unseen one round a tight bend
+ *       must not mesh a region twice),
  *       nor use an edge that a patch meshed before has inside it;
  *       a side on a line takes the host face on its left (§4.4, eq. 1);
  *   F9  update: a new side that is the reverse of a live one closes both.
