@@ -52,6 +52,16 @@ Remeshed Remesh(vtkPolyData* input, double relative, int smoothing = 3)
   return RemeshTestChecks::Update(remesher);
 }
 
+// `input` remeshed at edge length h with its "Region" cell array as lines.
+Remeshed RemeshByRegion(vtkPolyData* input, double h)
+{
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(input);
+  remesher->SetRegionArrayName("Region");
+  remesher->SetTargetEdgeLength(h);
+  return RemeshTestChecks::Update(remesher);
+}
+
 // A remesher of `input` at `relative` with AdaptiveSize on (default
 // smoothing), for the caller to set more before Update.
 vtkSmartPointer<vtkDiscreteSurfaceRemesher> AdaptiveRemesher(vtkPolyData* input, double relative)
@@ -729,11 +739,7 @@ TEST(DiscreteSurfaceRemesher, LinePointsSlideOutOfAnAcuteSector)
          std::array<double, 2>{ 20.0, 0.2 },
          std::array<double, 2>{ 20.0, 0.3 } })
   {
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(RemeshTestShapes::SquareWithWedgeRegion(wedge[0]));
-    remesher->SetRegionArrayName("Region");
-    remesher->SetTargetEdgeLength(wedge[1]);
-    const auto result = RemeshTestChecks::Update(remesher);
+    const auto result = RemeshByRegion(RemeshTestShapes::SquareWithWedgeRegion(wedge[0]), wedge[1]);
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
     EXPECT_EQ(EulerCharacteristic(result.Mesh), 1);
@@ -752,11 +758,7 @@ TEST(DiscreteSurfaceRemesher, ASliverPatchAtAShortLineVanishes)
   // the square's region is meshed as across an inner line.
   for (double h : { 0.4, 0.5, 0.6 })
   {
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(RemeshTestShapes::SquareWithSliverRegion());
-    remesher->SetRegionArrayName("Region");
-    remesher->SetTargetEdgeLength(h);
-    const auto result = RemeshTestChecks::Update(remesher);
+    const auto result = RemeshByRegion(RemeshTestShapes::SquareWithSliverRegion(), h);
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
     EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
@@ -827,11 +829,7 @@ TEST(DiscreteSurfaceRemesher, TwoShortLinesInARowBothMerge)
   // of 0.007 made needles. Now C comes to B, the point that stays, as it
   // lies within the merge length of it: one point for all three.
   auto square = RemeshTestShapes::SquareWithTwoShortLinesInARow(0.004, 0.007);
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(square);
-  remesher->SetRegionArrayName("Region");
-  remesher->SetTargetEdgeLength(0.1);
-  const auto result = RemeshTestChecks::Update(remesher);
+  const auto result = RemeshByRegion(square, 0.1);
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_EQ(result.Count("CollapsedShortLines"), 2.0);
   EXPECT_GT(result.Count("MinimumAngle"), 25.0);
@@ -855,11 +853,7 @@ TEST(DiscreteSurfaceRemesher, AShortLineAtTheEndOfAStripAsNarrowStays)
   // would close the strip's two lines onto each other at 0 degrees (a patch
   // of no area, which the front fills with flat triangles). The line stays.
   auto square = RemeshTestShapes::SquareWithRegionStep(0.003, true);
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(square);
-  remesher->SetRegionArrayName("Region");
-  remesher->SetTargetEdgeLength(0.1);
-  const auto result = RemeshTestChecks::Update(remesher);
+  const auto result = RemeshByRegion(square, 0.1);
   ASSERT_EQ(result.Errors, 0) << result.Message;
   EXPECT_EQ(result.Count("CollapsedShortLines"), 0.0);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
@@ -998,11 +992,7 @@ TEST(DiscreteSurfaceRemesher, ASliverFaceBetweenLinesIsSplitAtTheFootOfItsAltitu
   // split: one triangle of 146.6 degrees). BC takes a point at the foot of the altitude
   // from A: two triangles with right angles there.
   auto square = RemeshTestShapes::SquareWithObtuseRegion();
-  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-  remesher->SetInputData(square);
-  remesher->SetRegionArrayName("Region");
-  remesher->SetTargetEdgeLength(2.5);
-  const auto result = RemeshTestChecks::Update(remesher);
+  const auto result = RemeshByRegion(square, 2.5);
   ASSERT_EQ(result.Errors, 0) << result.Message;
   vtkDataArray* region = result.Mesh->GetCellData()->GetArray("Region");
   ASSERT_NE(region, nullptr);
@@ -1048,11 +1038,7 @@ TEST(DiscreteSurfaceRemesher, ALineBesideABentOneDoesNotCrossItsChords)
   for (const auto& [gap, h] : { std::pair<double, double>{ 0.02, 0.5 }, { 0.1, 1.3 } })
   {
     auto disc = RemeshTestShapes::DiscWithNarrowArc(gap);
-    vtkNew<vtkDiscreteSurfaceRemesher> remesher;
-    remesher->SetInputData(disc);
-    remesher->SetRegionArrayName("Region");
-    remesher->SetTargetEdgeLength(h);
-    const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+    const RemeshTestChecks::Run result = RemeshByRegion(disc, h);
     ASSERT_EQ(result.Errors, 0) << "gap " << gap << ": " << result.Message;
     EXPECT_GT(result.Count("LineSplitChords"), 0.0) << "gap " << gap;
     EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh)) << "gap " << gap;
