@@ -888,7 +888,10 @@ vtkRemeshSurfaceRecovery::Counts vtkRemeshSurfaceRecovery::Execute(const vtkReme
   // Normals compared in the input's space (S n; `in` may be `out`).
   auto toInput = [this](const double* in, double out[3])
   {
-    std::copy_n(in, 3, out);                     // in == out is fine
+    if (in != out)
+    {
+      std::copy_n(in, 3, out); // a copy onto itself is outside std::copy_n's contract
+    }
     vtkRemeshStretch::Apply(this->Stretch, out); // no-op when empty
   };
   const std::size_t numberOfTriangles = triangles.size() / 3;
