@@ -180,7 +180,7 @@ public:
   void MeshEdge(vtkIdType p, vtkIdType q);
   void UnmeshEdge(vtkIdType p, vtkIdType q);
   bool Advance(vtkIdType maximumTriangles);
-  bool Reopen(double radius);
+  bool Reopen(double radius, double scale);
   std::string CloseHoles(std::size_t largest);
   /// Writes the patch's triangles and the live sides (legacy VTK, ASCII).
   void Dump(const std::string& path) const;
@@ -374,6 +374,39 @@ private:
   double CosLargest[Levels];  ///< cosine of the largest angle allowed per level
   double LongestSide = 0.0;   ///< of all sides ever filed (sides are filed by midpoint)
   double CosVisible = 0.0;    ///< of the current side's angle of visibility (TrySide)
+  /// A region a reopening remeshes at another size: Scale times the
+  /// field's within Inner of one of Centres, graded back to the field's at
+  /// Outer.
+  struct Rescaled
+  {
+    std::vector<Vec> Centres;
+    double Inner = 0.0;
+    double Outer = 0.0;
+    double Scale = 1.0;
+  };
+  std::vector<Rescaled> RescaledRegions; ///< the last that holds a point wins
+  /// The desired size at x: the field's, unless a reopening rescaled it there.
+  double SizeAt(const Vec& x) const
+  {
+    const double size = this->Size.Size(&x.x);
+    for (auto region = this->RescaledRegions.rbegin(); region != this->RescaledRegions.rend();
+         ++region)
+    {
+      double nearest2 = VTK_DOUBLE_MAX;
+      for (const Vec& c : region->Centres)
+      {
+        nearest2 = std::min(nearest2, (x - c).Dot(x - c));
+      }
+      if (nearest2 < region->Outer * region->Outer)
+      {
+        const double d = std::sqrt(nearest2);
+        const double w =
+          d <= region->Inner ? 1.0 : (region->Outer - d) / (region->Outer - region->Inner);
+        return size * (1.0 + (region->Scale - 1.0) * w);
+      }
+    }
+    return size;
+  }
 
   std::vector<Local> Locals;
   // Global -> local point: the points this front makes are numbered on from
@@ -1526,7 +1559,7 @@ bool Front::TrySide(int side)
   }
   n = t.Cross(d); // orthonormal frame (t, d, n)
   // F6: the ideal point at the desired size.
-  const double h = this->Size.Size(&m.x);
+  const double h = this->SizeAt(m);
   const double r = std::min(2.0 * length, std::max(0.55 * length, h));
   const double height = std::sqrt(std::max(r * r - 0.25 * length * length, 0.01 * length * length));
   const Vec ideal = m + d * height;
@@ -1677,12 +1710,13 @@ bool Front::Advance(vtkIdType maximumTriangles)
 }
 
 //------------------------------------------------------------------------------
-bool Front::Reopen(double radius)
+bool Front::Reopen(double radius, double scale)
 {
   // Remove the triangles of this patch with a corner near a stuck side, give
   // their sides back to the front (where two removed triangles meet, or a
   // removed triangle meets a live side, the sides close each other), and let
-  // the stuck sides start again from the first level.
+  // the stuck sides start again from the first level, at `scale` times the
+  // size there.
   std::vector<char> near(this->Locals.size(), 0);
   std::vector<int> stuck;
   for (int id : this->LiveSideIds())
@@ -1693,6 +1727,20 @@ bool Front::Reopen(double radius)
   if (stuck.empty())
   {
     return false;
+  }
+  if (scale != 1.0)
+  {
+    // The triangles removed reach about a size beyond the radius; the size
+    // grades back over one more.
+    Rescaled region;
+    region.Scale = scale;
+    region.Inner = radius;
+    region.Outer = radius + this->Cell;
+    for (int p : stuck)
+    {
+      region.Centres.push_back(this->Locals[p].X);
+    }
+    this->RescaledRegions.push_back(std::move(region));
   }
   for (int p : stuck)
   {
@@ -2266,7 +2314,9 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     }
     dump("advanced" + std::to_string(round));
     // Every reopening is followed by an advance.
-    if (state.LiveSides() == 0 || round + 1 == rounds || !state.Reopen((1.0 + round) * h))
+    const double scale =
+      round < static_cast<int>(this->ReopenScales.size()) ? this->ReopenScales[round] : 1.0;
+    if (state.LiveSides() == 0 || round + 1 == rounds || !state.Reopen((1.0 + round) * h, scale))
     {
       break;
     }

@@ -113,6 +113,11 @@ public:
   /// a fixed one (an unbuilt vtkRemeshVisibility's: 70 degrees on the first
   /// tries, 85 on the relaxed ones).
   const vtkRemeshVisibility* Visibility = nullptr;
+  /// Where the front stays stuck, the triangles round it are removed and it
+  /// advances again, over a wider region each round (up to 5 rounds); the
+  /// region of round k is remeshed at ReopenScales[k] times the size (graded
+  /// back to the size over two sizes beyond it; 1 past the end).
+  std::vector<double> ReopenScales;
   /// If set, called every 1024 triangles with the fraction of the triangles
   /// the patch's area asks for that are made (below 1); returning true stops
   /// the front, and Execute() fails with the message "aborted".

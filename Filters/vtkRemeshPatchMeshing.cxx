@@ -374,6 +374,14 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
       attemptSize.TargetSize *= sizeScale[attempt];
       vtkRemeshAdvancingFront advancing;
       advancing.MinimumAngle = minimumAngle * angleScale[attempt];
+      if (attempt == 0)
+      {
+        // The first try's reopenings remesh the stuck spot at the sizes of
+        // the whole-patch retries below (from the second on: the first is
+        // plain), so a spot is tried again at another size where it is
+        // before the whole patch is; the retries reopen plainly.
+        advancing.ReopenScales = { 1.0, sizeScale[3], sizeScale[2], sizeScale[3], sizeScale[1] };
+      }
       advancing.Visibility = visibility;
       advancing.Patch = patch;
       advancing.ExpectedEulerCharacteristic = euler;

@@ -194,7 +194,9 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
 {
   // The DTC hull at h = diagonal / 50: its bilge, bulb and stern curve
   // tighter than 2 h, so the uniform mesh cuts them (measured: input-to-
-  // output distance 1.1 h) and their edges fold by more than 30 degrees.
+  // output distance 1.1 h at first, 0.32 h since the front's reopenings
+  // rescale: its first try closes now) and their edges fold by more than 30
+  // degrees.
   // With AdaptiveSize the mesh follows them (measured 0.04 h) and keeps to
   // the size it asks for (measured: 93% of edges in its band).
   vtkSmartPointer<vtkPolyData> input;
@@ -207,7 +209,7 @@ TEST(SharedData, AdaptiveSizeResolvesTheCurvedPartsOfAShipHull)
   const RemeshTestChecks::Run adaptive = RemeshAt(input, 0.02, true, true);
   ASSERT_EQ(uniform.Errors, 0) << uniform.Message;
   ASSERT_EQ(adaptive.Errors, 0) << adaptive.Message;
-  EXPECT_GT(uniform.Count("DistanceMaxInToOutRelative"), 0.5);
+  EXPECT_GT(uniform.Count("DistanceMaxInToOutRelative"), 0.25);
   EXPECT_LT(adaptive.Count("DistanceMaxInToOutRelative"), 0.15);
   EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(adaptive.Mesh), 0);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(adaptive.Mesh));
@@ -260,6 +262,39 @@ TEST(SharedData, NoChordPassesALinePointByOnTheFirstTry)
   EXPECT_GT(result.Count("MeanQuality"), 0.985);
   EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
+TEST(SharedData, AStuckSpotIsRemeshedAtAnotherSizeBeforeTheWholePatch)
+{
+  // Where a front stays stuck, the triangles round the spot are removed and
+  // the front advances again there. From the second such round on, the
+  // region is remeshed at the sizes the whole-patch retries use (0.85,
+  // 1.08, ...), so the spot gets another size before the whole patch does.
+  // Before, the bumper's main patch closed only on the fourth whole-patch
+  // try, at 0.85 of the size (measured at d/50: 3 retries, 3205 triangles,
+  // 91.9% of edges in the band), and the wing at d/100 on the third
+  // (measured: 2 retries). Now both close on the first try (measured: the
+  // bumper 2445 triangles, 97.9% in the band).
+  for (const char* name :
+    { "forming/blow_molding_bumper_step9.vtp", "aero/wing_5degrees_openfoam.obj" })
+  {
+    SCOPED_TRACE(name);
+    vtkSmartPointer<vtkPolyData> input;
+    ReadSharedSurface(name, input);
+    if (!input)
+    {
+      return; // skipped or failed
+    }
+    const double relative = std::string(name).find("bumper") != std::string::npos ? 0.02 : 0.01;
+    const RemeshTestChecks::Run result = RemeshAt(input, relative);
+    ASSERT_EQ(result.Errors, 0) << result.Message;
+    EXPECT_EQ(result.Count("FrontPatchRetries"), 0.0);
+    EXPECT_GT(result.Count("EdgesInBand"), 0.95);
+    EXPECT_GT(result.Count("MeanQuality"), 0.965);
+    EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+    EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+    EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+  }
 }
 
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
