@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRemeshPatchMeshing.h"
 
+#include "vtkMath.h"
 #include "vtkRemeshCornerInsertion.h"
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
@@ -224,6 +225,32 @@ bool TakesAny(const std::vector<vtkIdType>& triangles,
   return false;
 }
 
+// The area of the patch's host faces.
+double PatchArea(const vtkRemeshHostSurface& host, const vtkRemeshPatches& patches, vtkIdType patch)
+{
+  double area = 0.0;
+  const vtkIdType count = patches.PatchFaces.GetRowSize(patch);
+  const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const vtkIdType* corner = host.Triangles.data() + 3 * faces[i];
+    const double* a = host.GetPoint(corner[0]);
+    const double* b = host.GetPoint(corner[1]);
+    const double* c = host.GetPoint(corner[2]);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double n[3];
+    vtkMath::Cross(u, v, n);
+    area += 0.5 * vtkMath::Norm(n);
+  }
+  return area;
+}
+
+// Patches that take more triangles than this at the target size give up
+// the inner lines their first try got stuck at before they are meshed
+// again at other sizes.
+constexpr double LargePatchTriangles = 50000.0;
+
 // One patch (paper §3-5, then a fallback), `euler` its V - E + F on the
 // host: the advancing front, meshed again
 // with a slightly different interior size and first-try angle when it cannot
@@ -352,8 +379,10 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // below the size): no other size, bound or set of lines is tried, the
   // patch goes to its host faces at once.
   vtkRemeshStatus crowded;
-  auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides, int attempts,
-                   bool rejectTurned = true)
+  auto advance = [&](const std::vector<std::array<vtkIdType, 2>>& sides,
+                   int attempts,
+                   bool rejectTurned = true,
+                   int firstAttempt = 0)
   {
     const double sizeScale[] = { 1.0, 0.92, 1.08, 0.85 };
     const double angleScale[] = { 1.0, 0.8, 1.0, 0.67 };
@@ -363,7 +392,7 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
     {
       return crowded; // another try would run into the same work limit
     }
-    for (int attempt = 0; attempt < attempts; ++attempt)
+    for (int attempt = firstAttempt; attempt < attempts; ++attempt)
     {
       if (attempt > 0)
       {
@@ -514,33 +543,60 @@ vtkRemeshStatus MeshPatch(vtkRemeshHostLocator& locator,
   // given up and the front runs again (a few times, each time without the
   // inner lines it got stuck at so far), before the whole patch is meshed
   // from its host faces: a ridge inside a patch is the feature least worth
-  // the front's quality over the whole patch.
+  // the front's quality over the whole patch. On a large patch (a scan of
+  // one patch at a fine size) that comes right after the first try, before
+  // the whole patch is meshed again at other sizes (then with all its lines
+  // again), since each such try costs the whole patch.
   const auto inner = InnerLines(patches, linePoints, patch);
+  const bool large =
+    !inner.empty() && PatchArea(host, patches, patch) >
+                        LargePatchTriangles * 0.433 * size.TargetSize * size.TargetSize;
   std::vector<vtkIdType> leftOut;
   auto frontThenInner = [&](vtkRemeshStatus& advanced)
   {
-    advanced = advance(front, 4);
-    leftOut.clear();
-    vtkRemeshStatus without = advanced;
-    for (int round = 0; round < 3 && !without.Ok && !stopped && !inner.empty(); ++round)
+    vtkRemeshStatus without;
+    for (int phase = large ? 0 : 1; phase < 2; ++phase)
     {
-      const std::size_t before = leftOut.size();
-      std::sort(stuck.begin(), stuck.end());
-      for (const auto& line : inner)
+      if (phase == 0)
       {
-        const bool touched = std::any_of(line.second.begin(), line.second.end(),
-          [&](vtkIdType id) { return std::binary_search(stuck.begin(), stuck.end(), id); });
-        if (touched && !std::binary_search(leftOut.begin(), leftOut.end(), line.first))
+        advanced = advance(front, 1);
+      }
+      else
+      {
+        if (large)
         {
-          leftOut.insert(std::upper_bound(leftOut.begin(), leftOut.end(), line.first), line.first);
+          restart();
         }
+        advanced = advance(front, 4, true, large ? 1 : 0);
       }
-      if (leftOut.size() == before)
+      leftOut.clear();
+      without = advanced;
+      for (int round = 0; round < 3 && !without.Ok && !stopped && !inner.empty(); ++round)
       {
-        break; // stuck elsewhere: giving up more lines would not help
+        const std::size_t before = leftOut.size();
+        std::sort(stuck.begin(), stuck.end());
+        for (const auto& line : inner)
+        {
+          const bool touched = std::any_of(line.second.begin(),
+            line.second.end(),
+            [&](vtkIdType id) { return std::binary_search(stuck.begin(), stuck.end(), id); });
+          if (touched && !std::binary_search(leftOut.begin(), leftOut.end(), line.first))
+          {
+            leftOut.insert(
+              std::upper_bound(leftOut.begin(), leftOut.end(), line.first), line.first);
+          }
+        }
+        if (leftOut.size() == before)
+        {
+          break; // stuck elsewhere: giving up more lines would not help
+        }
+        restart();
+        without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
       }
-      restart();
-      without = advance(PatchFront(patches, linePoints, patch, leftOut), 2);
+      if (without.Ok || stopped)
+      {
+        break;
+      }
     }
     return without;
   };

@@ -297,6 +297,32 @@ TEST(SharedData, AStuckSpotIsRemeshedAtAnotherSizeBeforeTheWholePatch)
   }
 }
 
+TEST(SharedData, ALargeScanGivesUpAStuckInnerRidgeBeforeItIsMeshedAgain)
+{
+  // A scan is one patch; at a fine size, where an inner ridge runs beside
+  // another line about h/2 away, the front gets stuck. Before, the whole
+  // scan was meshed again three times at other sizes, and then the ridges
+  // were given up anyway (measured on igea at d/200: 3 retries, 4 ridges
+  // given up, 4.5 s). On a patch of more than 50 k triangles they are given
+  // up after the first try now (measured: no retry, 3 ridges, 2.3 s).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/igea.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.005);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("FrontPatchRetries"), 0.0);
+  EXPECT_GE(result.Count("DroppedInnerLines"), 1);
+  EXPECT_LE(result.Count("DroppedInnerLines"), 10);
+  EXPECT_GT(result.Mesh->GetNumberOfCells(), 70000);
+  EXPECT_GT(result.Count("EdgesInBand"), 0.99);
+  EXPECT_GT(result.Count("MeanQuality"), 0.99);
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
 {
   // The camel head scan is one patch with noisy ridges inside it. The front
