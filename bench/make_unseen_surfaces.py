@@ -276,8 +276,11 @@ def surfaces():
 
 
 def main(argv):
-    if len(argv) != 2:
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
         print(__doc__)
+        return 0 if len(argv) == 2 else 2
+    if argv[1].startswith("-"):
+        print("make_unseen_surfaces.py: unknown option %s (the one argument is OUT_DIR)" % argv[1], file=sys.stderr)
         return 2
     out = argv[1]
     os.makedirs(out, exist_ok=True)
