@@ -104,6 +104,9 @@ def render(output):
 
 
 def main():
+    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1].startswith("-")):
+        print(__doc__)
+        return 0 if sys.argv[1:] in (["-h"], ["--help"]) else 2
     output = sys.argv[1] if len(sys.argv) > 1 else DEFAULT_OUTPUT
     try:
         import paraview.simple  # noqa: F401
