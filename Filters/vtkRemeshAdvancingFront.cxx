@@ -402,7 +402,9 @@ private:
         const double d = std::sqrt(nearest2);
         const double w =
           d <= region->Inner ? 1.0 : (region->Outer - d) / (region->Outer - region->Inner);
-        return size * (1.0 + (region->Scale - 1.0) * w);
+        // Within the field's bounds, as the whole-patch retries' sizes are.
+        return std::min(this->Size.MaximumSize,
+          std::max(this->Size.MinimumSize, size * (1.0 + (region->Scale - 1.0) * w)));
       }
     }
     return size;
