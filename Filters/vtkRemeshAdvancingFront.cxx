@@ -40,7 +40,8 @@
  * larger search). What is left when the heap is empty is split into loops;
  * loops of up to 12 sides are closed by ear clipping in their own tangent
  * plane (best ear first), the triangles around the others are removed and the
- * front advances again, over a wider region each round (6 rounds); the last
+ * front advances again, over a wider region each round (6 rounds; the region
+ * of round k at ReopenScales[k] times the size, graded back); the last
  * round clips every loop. A front gives up when it has made ten times the
  * triangles its area asks for, or when its checks have looked at 200 front
  * points and sides per triangle it may make (fewer than 7 on the hardest
