@@ -1133,6 +1133,14 @@ def main(argv=None):
     with_folds = [r for r in valid if r.get("folds")]
     print("folds (valid runs): %d in %d run(s)%s" % (sum(r["folds"] for r in with_folds), len(with_folds),
           "".join(" %s@%g:%d" % (r["file"], r["relative"], r["folds"]) for r in with_folds)))
+    # How hard the patches were to close: whole-patch retries of the front
+    # at other sizes, and patches the front gave up to the local remesher.
+    for key, label in (("patch_retries", "whole-patch retries"),
+                       ("local_remeshed_patches", "patches meshed from their host faces")):
+        hit = [r for r in rows if r["status"] == "ok" and (r.get("report") or {}).get("mesh", {}).get(key)]
+        print("%s (ok runs): %d in %d run(s)%s" % (
+            label, sum(r["report"]["mesh"][key] for r in hit), len(hit),
+            "".join(" %s@%g:%d" % (r["file"], r["relative"], r["report"]["mesh"][key]) for r in hit)))
     print("failing files (%d): %s" % (len(failing), ", ".join(failing) if failing else "none"))
     for r in rows:
         if r["status"] != "ok":
