@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
-#include <unordered_map>
 
 namespace
 {
@@ -356,22 +355,38 @@ vtkIdType vtkRemeshImprovement::SwapForValence(Adjacency& adjacency,
   // whose sixth is the ideal count: 6 inside a flat patch, 3 along a
   // straight line, fewer at an acute corner. Swaps leave each point's angle
   // as it is. Inner points have one patch; line points, a fan per patch
-  // (keyed by point and patch: fewer than 2^24 patches).
+  // (made as the triangles are counted: the swaps, within a patch, make no
+  // new one, so the references below stay valid).
   struct Fan
   {
     int Count = 0;
     double Angle = 0.0;
   };
   std::vector<Fan> inner(static_cast<std::size_t>(points.GetNumberOfPoints()));
-  std::unordered_map<std::uint64_t, Fan> onLines;
+  // A line point's fans, one per patch round it (a few: a vector each).
+  struct PatchFan
+  {
+    vtkIdType Patch;
+    Fan Of;
+  };
+  std::vector<std::vector<PatchFan>> onLines(static_cast<std::size_t>(points.GetNumberOfPoints()));
   auto fanOf = [&](vtkIdType v, vtkIdType t) -> Fan&
   {
     if (points.Kind[v] == vtkRemeshPointKind::Interior)
     {
       return inner[v];
     }
-    return onLines[(static_cast<std::uint64_t>(v) << 24) ^
-                   static_cast<std::uint64_t>(trianglePatch[t])];
+    std::vector<PatchFan>& fans = onLines[v];
+    const vtkIdType patch = trianglePatch[t];
+    for (PatchFan& fan : fans)
+    {
+      if (fan.Patch == patch)
+      {
+        return fan.Of;
+      }
+    }
+    fans.push_back({ patch, Fan() });
+    return fans.back().Of;
   };
   for (std::size_t t = 0; t < count; ++t)
   {
