@@ -63,6 +63,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -181,7 +182,7 @@ public:
   void MeshEdge(vtkIdType p, vtkIdType q);
   void UnmeshEdge(vtkIdType p, vtkIdType q);
   bool Advance(vtkIdType maximumTriangles);
-  bool Reopen(double radius, double scale);
+  bool Reopen(double radius, double scale, const std::vector<int>* centres = nullptr);
   std::string CloseHoles(std::size_t largest);
   /// Writes the patch's triangles and the live sides (legacy VTK, ASCII).
   void Dump(const std::string& path) const;
@@ -203,7 +204,7 @@ public:
   /// The front checks every triangle it makes; a hole closed round a fold of
   /// the front gives ears turned over. (The centroid alone is not enough:
   /// near a thin part's sharp edge it may project onto the other side.)
-  vtkIdType CountTurnedTriangles()
+  vtkIdType CountTurnedTriangles(std::vector<int>* corners = nullptr)
   {
     vtkIdType turned = 0;
     for (std::size_t t = this->FirstTriangle; t < this->Triangles.size() / 3; ++t)
@@ -240,7 +241,18 @@ public:
       const vtkRemeshHostPoint under = this->Locator.Project(&centroid.x, this->Locals[hint].Face);
       Vec hostNormal;
       this->Locator.Normal(under.Face, under.Bary, &hostNormal.x);
-      turned += normal.Dot(hostNormal) < -0.5 ? 1 : 0;
+      if (normal.Dot(hostNormal) < -0.5)
+      {
+        ++turned;
+        for (int k = 0; k < 3 && corners; ++k)
+        {
+          const int local = this->FindLocal(ids[k]);
+          if (local >= 0)
+          {
+            corners->push_back(local);
+          }
+        }
+      }
     }
     return turned;
   }
@@ -814,9 +826,44 @@ void Front::Dump(const std::string& path) const
     const double* x = this->Points.GetPoint(i);
     out << x[0] << " " << x[1] << " " << x[2] << "\n";
   }
-  const std::size_t count = this->Triangles.size() / 3 - this->FirstTriangle;
-  out << "POLYGONS " << count << " " << 4 * count << "\n";
+  // DSR_FRONT_DUMP_NEAR=k: only the triangles with a corner within k grid
+  // cells (2 h each) of a live side's point (a large patch's dump stays small).
+  const char* nearText = std::getenv("DSR_FRONT_DUMP_NEAR");
+  const double reach = nearText ? std::atof(nearText) * this->Cell : VTK_DOUBLE_MAX;
+  std::vector<Vec> live;
+  for (int id : this->LiveSideIds())
+  {
+    live.push_back(this->Locals[this->Sides[id].A].X);
+  }
+  auto near = [&](std::size_t t)
+  {
+    if (!nearText)
+    {
+      return true;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec x(this->Points.GetPoint(this->Triangles[3 * t + k]));
+      for (const Vec& y : live)
+      {
+        if ((x - y).Norm() <= reach)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  std::vector<std::size_t> written;
   for (std::size_t t = this->FirstTriangle; t < this->Triangles.size() / 3; ++t)
+  {
+    if (near(t))
+    {
+      written.push_back(t);
+    }
+  }
+  out << "POLYGONS " << written.size() << " " << 4 * written.size() << "\n";
+  for (std::size_t t : written)
   {
     out << "3 " << this->Triangles[3 * t] << " " << this->Triangles[3 * t + 1] << " "
         << this->Triangles[3 * t + 2] << "\n";
@@ -1713,15 +1760,20 @@ bool Front::Advance(vtkIdType maximumTriangles)
 }
 
 //------------------------------------------------------------------------------
-bool Front::Reopen(double radius, double scale)
+bool Front::Reopen(double radius, double scale, const std::vector<int>* centres)
 {
   // Remove the triangles of this patch with a corner near a stuck side, give
   // their sides back to the front (where two removed triangles meet, or a
   // removed triangle meets a live side, the sides close each other), and let
   // the stuck sides start again from the first level, at `scale` times the
   // size there.
+  // (Or round `centres`: the corners of triangles a closed front turned over.)
   std::vector<char> near(this->Locals.size(), 0);
   std::vector<int> stuck;
+  if (centres)
+  {
+    stuck = *centres;
+  }
   for (int id : this->LiveSideIds())
   {
     stuck.push_back(this->Sides[id].A);
@@ -2280,7 +2332,9 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   // region each round.
   std::string problem;
   // Developer aid: DSR_FRONT_DUMP=prefix writes each stuck front (triangles
-  // and live sides) as prefix<patch>_<stage>.vtk (legacy VTK, ASCII).
+  // and live sides) as prefix<patch>_<stage>.vtk (legacy VTK, ASCII), and
+  // says on stderr why a closed one was refused; DSR_FRONT_DUMP_NEAR=k keeps
+  // only the triangles within k grid cells of a live side (large patches).
   const char* dumpPrefix = std::getenv("DSR_FRONT_DUMP");
   auto dump = [&](const std::string& stage)
   {
@@ -2328,12 +2382,16 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   dump("final");
   // Closing one hole may free another (a spike whose tip it shared): again
   // while that helps.
-  std::size_t live = state.LiveSides() + 1;
-  while (state.LiveSides() > 0 && state.LiveSides() < live)
+  auto closeAll = [&]()
   {
-    live = state.LiveSides();
-    problem = state.CloseHoles(static_cast<std::size_t>(-1));
-  }
+    std::size_t live = state.LiveSides() + 1;
+    while (state.LiveSides() > 0 && state.LiveSides() < live)
+    {
+      live = state.LiveSides();
+      problem = state.CloseHoles(static_cast<std::size_t>(-1));
+    }
+  };
+  closeAll();
   dump("unclosed");
   if (!problem.empty())
   {
@@ -2347,8 +2405,40 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
   if (checked.Ok && this->RejectTurnedTriangles)
   {
-    const vtkIdType turned = state.CountTurnedTriangles();
-    if (turned > 0)
+    std::vector<int> corners;
+    vtkIdType turned = state.CountTurnedTriangles(&corners);
+    // A closed front with a few triangles turned over: the triangles round
+    // them are removed and the front advances again there, over a wider
+    // region each time (a repair of the spot, not of the whole patch).
+    const int repairs = 3;
+    for (int repair = 0; repair < repairs && turned > 0 && checked.Ok; ++repair)
+    {
+      if (!state.Reopen((1.0 + repair) * h, 1.0, &corners))
+      {
+        break;
+      }
+      ++counts.Reopened; // the patch's mesh is checked for crossings then
+      ++counts.TurnRepairs;
+      if (!state.Advance(limit))
+      {
+        return { false, state.Aborted ? "aborted" : "the front did not converge after a repair" };
+      }
+      state.CloseHoles(12);
+      closeAll();
+      if (!problem.empty())
+      {
+        if (this->StuckLinePoints)
+        {
+          state.AppendStuckLinePoints(*this->StuckLinePoints);
+        }
+        return { false, problem };
+      }
+      checked =
+        CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
+      corners.clear();
+      turned = state.CountTurnedTriangles(&corners);
+    }
+    if (checked.Ok && turned > 0)
     {
       checked = { false,
         "its mesh has " + std::to_string(turned) + " triangle(s) turned against the surface" };
@@ -2357,6 +2447,8 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   if (!checked.Ok && dumpPrefix)
   {
     state.Dump(std::string(dumpPrefix) + std::to_string(this->Patch) + "_rejected.vtk");
+    std::cerr << "DSR_FRONT_DUMP: patch " << this->Patch << " rejected: " << checked.Message
+              << "\n";
   }
   return checked;
 }

@@ -657,7 +657,8 @@ class Suite:
             if key not in quality:
                 raise Failure("report has no quality.%s" % key)
         mesh = document.get("mesh", {})
-        for key in ("retries", "ear_clipped", "local_remeshed_patches", "intersecting_patch_meshes"):
+        for key in ("retries", "ear_clipped", "turn_repairs", "local_remeshed_patches",
+                    "intersecting_patch_meshes"):
             if key not in mesh:
                 raise Failure("report has no mesh.%s" % key)
         if mesh["intersecting_patch_meshes"] != 0:
