@@ -2343,25 +2343,30 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
       state.Dump(std::string(dumpPrefix) + std::to_string(this->Patch) + "_" + stage + ".vtk");
     }
   };
+  // Why Advance() stopped short (stopped, over its work or triangle limit).
+  auto notConverged = [&]() -> vtkRemeshStatus
+  {
+    if (state.Aborted)
+    {
+      return { false, "aborted" };
+    }
+    if (state.OutOfWork)
+    {
+      ++counts.OutOfWork;
+      return { false,
+        "the front did not converge (its checks went over " +
+          std::to_string(static_cast<long long>(state.WorkLimit)) +
+          " point and side tests: front points crowd together far closer than the size)" };
+    }
+    return { false,
+      "the front did not converge (more than " + std::to_string(limit) + " triangles)" };
+  };
   const int rounds = 6;
   for (int round = 0; round < rounds; ++round)
   {
     if (!state.Advance(limit))
     {
-      if (state.Aborted)
-      {
-        return { false, "aborted" };
-      }
-      if (state.OutOfWork)
-      {
-        ++counts.OutOfWork;
-        return { false,
-          "the front did not converge (its checks went over " +
-            std::to_string(static_cast<long long>(state.WorkLimit)) +
-            " point and side tests: front points crowd together far closer than the size)" };
-      }
-      return { false,
-        "the front did not converge (more than " + std::to_string(limit) + " triangles)" };
+      return notConverged();
     }
     // Small holes close by ear clipping at once; larger ones only at the end.
     if (state.LiveSides() > 0 && round + 1 < rounds)
@@ -2381,7 +2386,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   }
   dump("final");
   // Closing one hole may free another (a spike whose tip it shared): again
-  // while that helps.
+  // while that helps; false (the stuck line points noted) if some stay open.
   auto closeAll = [&]()
   {
     std::size_t live = state.LiveSides() + 1;
@@ -2390,15 +2395,16 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
       live = state.LiveSides();
       problem = state.CloseHoles(static_cast<std::size_t>(-1));
     }
-  };
-  closeAll();
-  dump("unclosed");
-  if (!problem.empty())
-  {
-    if (this->StuckLinePoints)
+    if (!problem.empty() && this->StuckLinePoints)
     {
       state.AppendStuckLinePoints(*this->StuckLinePoints);
     }
+    return problem.empty();
+  };
+  const bool closed = closeAll();
+  dump("unclosed");
+  if (!closed)
+  {
     return { false, problem };
   }
   vtkRemeshStatus checked =
@@ -2421,16 +2427,11 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
       ++counts.TurnRepairs;
       if (!state.Advance(limit))
       {
-        return { false, state.Aborted ? "aborted" : "the front did not converge after a repair" };
+        return notConverged();
       }
       state.CloseHoles(12);
-      closeAll();
-      if (!problem.empty())
+      if (!closeAll())
       {
-        if (this->StuckLinePoints)
-        {
-          state.AppendStuckLinePoints(*this->StuckLinePoints);
-        }
         return { false, problem };
       }
       checked =
