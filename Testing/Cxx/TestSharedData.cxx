@@ -29,6 +29,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -275,8 +276,10 @@ TEST(SharedData, AStuckSpotIsRemeshedAtAnotherSizeBeforeTheWholePatch)
   // 91.9% of edges in the band), and the wing at d/100 on the third
   // (measured: 2 retries). Now both close on the first try (measured: the
   // bumper 2445 triangles, 97.9% in the band).
-  for (const char* name :
-    { "forming/blow_molding_bumper_step9.vtp", "aero/wing_5degrees_openfoam.obj" })
+  const std::pair<const char*, double> cases[] = {
+    { "forming/blow_molding_bumper_step9.vtp", 0.02 }, { "aero/wing_5degrees_openfoam.obj", 0.01 }
+  };
+  for (const auto& [name, relative] : cases)
   {
     SCOPED_TRACE(name);
     vtkSmartPointer<vtkPolyData> input;
@@ -285,7 +288,6 @@ TEST(SharedData, AStuckSpotIsRemeshedAtAnotherSizeBeforeTheWholePatch)
     {
       return; // skipped or failed
     }
-    const double relative = std::string(name).find("bumper") != std::string::npos ? 0.02 : 0.01;
     const RemeshTestChecks::Run result = RemeshAt(input, relative);
     ASSERT_EQ(result.Errors, 0) << result.Message;
     EXPECT_EQ(result.Count("FrontPatchRetries"), 0.0);
