@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRemeshPatchMeshing.h"
 
-#include "vtkMath.h"
 #include "vtkRemeshCornerInsertion.h"
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshHostLocator.h"
@@ -233,15 +232,7 @@ double PatchArea(const vtkRemeshHostSurface& host, const vtkRemeshPatches& patch
   const vtkIdType* faces = patches.PatchFaces.GetRow(patch);
   for (vtkIdType i = 0; i < count; ++i)
   {
-    const vtkIdType* corner = host.Triangles.data() + 3 * faces[i];
-    const double* a = host.GetPoint(corner[0]);
-    const double* b = host.GetPoint(corner[1]);
-    const double* c = host.GetPoint(corner[2]);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double n[3];
-    vtkMath::Cross(u, v, n);
-    area += 0.5 * vtkMath::Norm(n);
+    area += host.FaceAreas[faces[i]];
   }
   return area;
 }
