@@ -768,12 +768,14 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
             ring.clear();
             double hostNormal[3];
             locator->Normal(points.HostFace[v], points.Bary.data() + 3 * v, hostNormal);
-            double worst = 1.0;
+            double worst = 1.0, sum = 0.0;
             for (vtkIdType i = offsets[v]; i < offsets[v + 1]; ++i)
             {
               const vtkIdType* t = triangles.data() + 3 * incident[i];
-              worst = std::min(worst,
-                Quality(points.GetPoint(t[0]), points.GetPoint(t[1]), points.GetPoint(t[2]), hostNormal));
+              const double q = Quality(
+                points.GetPoint(t[0]), points.GetPoint(t[1]), points.GetPoint(t[2]), hostNormal);
+              worst = std::min(worst, q);
+              sum += q;
               for (int k = 0; k < 3; ++k)
               {
                 if (t[k] != v)
@@ -832,9 +834,13 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
               targets[0][c] = apex[c];
               targets[1][c] = centre[c];
             }
-            // Each target projected onto the patch; kept only if no triangle
-            // around gets worse than the worst one was, or turns against the host.
-            double bestWorst = worst;
+            // Each target projected onto the patch; kept if the worst triangle
+            // around gets better (the better the more), else if the triangles
+            // around get better on the whole while the worst loses at most
+            // WorstSlack and stays above SlackFloor; never if one turns
+            // against the host.
+            double bestWorst = worst, bestSum = sum;
+            bool raisesWorst = false;
             vtkRemeshHostPoint best;
             for (const auto& target : targets)
             {
@@ -846,7 +852,7 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
               double movedNormal[3];
               locator->Normal(moved.Face, moved.Bary, movedNormal);
               std::copy(moved.X, moved.X + 3, points.X.begin() + 3 * v);
-              double worstAfter = 1.0;
+              double worstAfter = 1.0, sumAfter = 0.0;
               bool facing = true;
               for (vtkIdType i = offsets[v]; i < offsets[v + 1] && facing; ++i)
               {
@@ -855,12 +861,25 @@ vtkRemeshImprovement::Counts vtkRemeshImprovement::Execute(
                 const double* b = points.GetPoint(t[1]);
                 const double* c = points.GetPoint(t[2]);
                 double cosine = 0.0;
-                worstAfter = std::min(worstAfter, Quality(a, b, c, movedNormal, &cosine));
+                const double q = Quality(a, b, c, movedNormal, &cosine);
+                worstAfter = std::min(worstAfter, q);
+                sumAfter += q;
                 facing = cosine > 0.5;
               }
-              if (facing && worstAfter > bestWorst)
+              if (!facing)
+              {
+                continue;
+              }
+              if (worstAfter > bestWorst)
               {
                 bestWorst = worstAfter;
+                raisesWorst = true;
+                best = moved;
+              }
+              else if (!raisesWorst && sumAfter > bestSum + 1e-6 &&
+                       worstAfter >= worst - this->WorstSlack && worstAfter >= this->SlackFloor)
+              {
+                bestSum = sumAfter;
                 best = moved;
               }
             }

@@ -21,8 +21,10 @@
  * - smoothing: each interior point moves towards the centre of its
  *   neighbours, is projected back onto its own patch of the host (so it stays
  *   on the input surface and keeps a host face and barycentric coordinates
- *   for data transfer), and the move is kept only if the worst triangle
- *   around it does not get worse and none turns against the host normal.
+ *   for data transfer), and the move is kept if the worst triangle around
+ *   it gets better, or if the triangles around get better on the whole
+ *   while the worst loses at most WorstSlack (and stays above SlackFloor),
+ *   and none turns against the host normal.
  * Line and corner points never move, line edges are never swapped.
  */
 #ifndef vtkRemeshImprovement_h
@@ -52,6 +54,12 @@ public:
 
   /// Rounds of smoothing, each followed by swaps (0: swaps only).
   int Iterations = 3;
+  /// A smoothing move that raises the sum of the qualities of the triangles
+  /// around the point is also kept when their worst one loses up to
+  /// WorstSlack of quality, if it stays at least SlackFloor (WorstSlack 0:
+  /// only moves that raise the worst one).
+  double WorstSlack = 0.02;
+  double SlackFloor = 0.6;
   /// When set (one flag per point), only these points move.
   const std::vector<char>* Active = nullptr;
   /// Swaps only between triangles whose normals differ by less (degrees).

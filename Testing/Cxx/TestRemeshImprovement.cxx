@@ -1,11 +1,15 @@
 // SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
 // SPDX-License-Identifier: BSD-3-Clause
+#include "RemeshTestShapes.h"
+#include "RemeshTestStages.h"
+#include "vtkMath.h"
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshImprovement.h"
 #include "vtkRemeshTypes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -92,4 +96,95 @@ TEST(RemeshImprovement, AValenceSwapUndoesAFlippedEdgeOfARegularLattice)
   // Nothing more to do on the regular lattice.
   EXPECT_EQ(
     improvement.SwapForValence(adjacency, lattice.Patch, lattice.Points, lattice.Triangles), 0);
+}
+
+namespace
+{
+// Mean and smallest of 4 sqrt(3) A / (l1^2 + l2^2 + l3^2) over the triangles.
+std::pair<double, double> MeanAndWorstQuality(const vtkRemeshMeshPoints& points,
+  const std::vector<vtkIdType>& triangles)
+{
+  double sum = 0.0, worst = 1.0;
+  const std::size_t count = triangles.size() / 3;
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    const double* x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = points.GetPoint(triangles[3 * t + k]);
+    }
+    double u[3], v[3], w[3], n[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      u[c] = x[1][c] - x[0][c];
+      v[c] = x[2][c] - x[0][c];
+      w[c] = x[2][c] - x[1][c];
+    }
+    vtkMath::Cross(u, v, n);
+    const double q = 2.0 * std::sqrt(3.0) * vtkMath::Norm(n) /
+                     (vtkMath::Dot(u, u) + vtkMath::Dot(v, v) + vtkMath::Dot(w, w));
+    sum += q;
+    worst = std::min(worst, q);
+  }
+  return { sum / static_cast<double>(count), worst };
+}
+}
+
+TEST(RemeshImprovement, SmoothingKeepsAMoveThatRaisesTheMeanWhileTheWorstLosesALittle)
+{
+  // The open unit square meshed at h = 0.1, its inner points then shaken
+  // by up to 0.3 h (a fixed pseudo-random sequence) and put back on the
+  // host. Moves that only raise the worst triangle around a point stop
+  // where each point's worst triangle is as good as its neighbours let it
+  // be; with the slack, the points round it still even out the rest
+  // (mean q 0.9761 without, 0.9782 with, measured 2026-12-25).
+  auto run = [](double slack)
+  {
+    auto mesh = RemeshTestLocal::MeshLocally(RemeshTestShapes::OpenSquare(4), 0.1);
+    EXPECT_TRUE(mesh->Problem.empty()) << mesh->Problem;
+    unsigned state = 12345u;
+    auto next = [&state]()
+    {
+      state = state * 1103515245u + 12345u;
+      return static_cast<double>((state >> 8) & 0xffff) / 65535.0 - 0.5;
+    };
+    for (vtkIdType p = 0; p < mesh->Points.GetNumberOfPoints(); ++p)
+    {
+      if (mesh->Points.Kind[p] != vtkRemeshPointKind::Interior)
+      {
+        continue;
+      }
+      double x[3];
+      std::copy(mesh->Points.GetPoint(p), mesh->Points.GetPoint(p) + 3, x);
+      x[0] += 0.06 * next();
+      x[1] += 0.06 * next();
+      const vtkRemeshHostPoint at = mesh->Locators[0]->Project(x, mesh->Points.HostFace[p]);
+      EXPECT_GE(at.Face, 0);
+      std::copy(at.X, at.X + 3, mesh->Points.X.begin() + 3 * p);
+      mesh->Points.HostFace[p] = at.Face;
+      std::copy(at.Bary, at.Bary + 3, mesh->Points.Bary.begin() + 3 * p);
+    }
+    const auto shaken = MeanAndWorstQuality(mesh->Points, mesh->Triangles);
+    EXPECT_LT(shaken.first, 0.95);
+    vtkRemeshImprovement improvement;
+    improvement.WorstSlack = slack;
+    std::vector<vtkRemeshHostLocator*> locators;
+    for (auto& locator : mesh->Locators)
+    {
+      locators.push_back(locator.get());
+    }
+    improvement.Execute(
+      locators, mesh->LinePoints, mesh->TrianglePatch, mesh->Points, mesh->Triangles);
+    // Every point still on the (flat) host.
+    for (vtkIdType p = 0; p < mesh->Points.GetNumberOfPoints(); ++p)
+    {
+      EXPECT_NEAR(mesh->Points.GetPoint(p)[2], 0.0, 1e-12);
+    }
+    return MeanAndWorstQuality(mesh->Points, mesh->Triangles);
+  };
+  const auto strict = run(0.0);
+  const auto slack = run(vtkRemeshImprovement().WorstSlack);
+  EXPECT_GT(slack.first, strict.first + 0.001) << strict.first << " " << slack.first;
+  EXPECT_GT(slack.second, vtkRemeshImprovement().SlackFloor);
+  EXPECT_GT(slack.second, strict.second - 0.05) << strict.second << " " << slack.second;
 }
