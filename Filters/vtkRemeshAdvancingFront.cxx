@@ -42,7 +42,10 @@
  * plane (best ear first), the triangles around the others are removed and the
  * front advances again, over a wider region each round (6 rounds; the region
  * of round k at ReopenScales[k] times the size, graded back); the last
- * round clips every loop. A front gives up when it has made ten times the
+ * round clips every loop, and a loop that no clean set of ears closes is
+ * split at the points it passes twice, each part closed as a fan round a
+ * new point at its centre where every triangle faces along the surface
+ * (FanFromCentre). A front gives up when it has made ten times the
  * triangles its area asks for, or when its checks have looked at 200 front
  * points and sides per triangle it may make (fewer than 7 on the hardest
  * patches of the shared data; lines crowded far below the size, as at a
@@ -663,6 +666,15 @@ private:
   {
     return this->LineEdges.Contains(vtkRemeshEdgeSet::UndirectedKey(p, q));
   }
+  /// The initial sides (directed): a triangle of this patch runs along a
+  /// line edge only the way one of them does (with the patch on its left).
+  vtkRemeshEdgeSet LineSides;
+  /// True if a triangle with the edge p -> q would lie across its line, on
+  /// the side where this patch is not (a line that bounds the patch once).
+  bool AcrossLine(vtkIdType p, vtkIdType q) const
+  {
+    return this->IsLineEdge(p, q) && !this->LineSides.Contains(EdgeKey(p, q));
+  }
 
 public:
   static std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
@@ -738,6 +750,7 @@ public:
   }
   bool OverlapsMesh(const Vec& ax, const Vec& bx, const Vec& cx, double r);
   bool InsertNeedle(int p, int q);
+  bool FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& normals);
   bool EnclosesNothing(const std::vector<int>& loopSides) const
   {
     // Every side of the loop has its reverse in the loop too.
@@ -1008,6 +1021,7 @@ void Front::AddSide(vtkIdType ga, vtkIdType gb, bool initial)
   if (initial)
   {
     this->LineEdges.Insert(vtkRemeshEdgeSet::UndirectedKey(ga, gb));
+    this->LineSides.Insert(EdgeKey(ga, gb));
   }
   if (this->FindSide(a, b) >= 0)
   {
@@ -1184,6 +1198,11 @@ bool Front::Valid(int a,
                   this->Used(this->Locals[c].Global, this->Locals[a].Global)))
   {
     return false; // an edge already meshed on this side
+  }
+  if (c >= 0 && (this->AcrossLine(this->Locals[b].Global, this->Locals[c].Global) ||
+                  this->AcrossLine(this->Locals[c].Global, this->Locals[a].Global)))
+  {
+    return false; // across a line that bounds the patch, outside it
   }
   if (c >= 0 && this->Taken(b, c, a))
   {
@@ -1997,8 +2016,25 @@ std::string Front::CloseHoles(std::size_t largest)
       stale = stale || this->Used(this->Locals[this->Sides[loopSide].A].Global,
                          this->Locals[this->Sides[loopSide].B].Global);
     }
+    static const bool debugLoops = std::getenv("DSR_FRONT_DUMP") != nullptr;
+    auto sayOpen = [&](const char* why)
+    {
+      if (debugLoops)
+      {
+        std::cerr << "DSR_FRONT_DUMP: patch " << this->Options.Patch << " loop of "
+                  << loopSides.size() << " side(s) stays open (" << why
+                  << (largest == static_cast<std::size_t>(-1) ? ", last call" : "") << "):";
+        for (int p : loop)
+        {
+          std::cerr << " " << this->Locals[p].Global;
+        }
+        std::cerr << "\n";
+      }
+    };
     if (!closed || stale || loop.size() < 3 || loop.size() > largest)
     {
+      sayOpen(
+        !closed ? "not closed" : (stale ? "stale" : (loop.size() < 3 ? "under 3" : "too long")));
       open += static_cast<vtkIdType>(loopSides.size());
       continue;
     }
@@ -2134,12 +2170,20 @@ std::string Front::CloseHoles(std::size_t largest)
         {
           const std::uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
           clean = edges.insert(key).second && !this->UsedEdges.Contains(key) &&
-                  !this->TakenEdge(t[k], t[(k + 1) % 3]);
+                  !this->TakenEdge(t[k], t[(k + 1) % 3]) && !this->AcrossLine(t[k], t[(k + 1) % 3]);
         }
         clean = clean &&
           this->OnOwnSurface(this->FindLocal(t[0]), this->FindLocal(t[1]), this->FindLocal(t[2]),
             this->Points.HostFace[t[0]]);
       }
+    }
+    if (!clean && largest == static_cast<std::size_t>(-1))
+    {
+      // The last call: a small hole that no clean set of ears closes (a
+      // chord already meshed elsewhere round a pinched or folded spot)
+      // may still close as a fan round a new point at its centre.
+      pending.clear();
+      clean = this->FanFromCentre(original, normals);
     }
     if (clean)
     {
@@ -2166,6 +2210,8 @@ std::string Front::CloseHoles(std::size_t largest)
     }
     else
     {
+      sayOpen(complete ? "an ear's edge used twice or already meshed or taken, or off its surface"
+                       : "no ear or a flat last triangle");
       open += static_cast<vtkIdType>(loopSides.size());
     }
   }
@@ -2174,6 +2220,109 @@ std::string Front::CloseHoles(std::size_t largest)
   this->DropStaleSides();
   open = static_cast<vtkIdType>(this->LiveCount);
   return open > 0 ? std::to_string(open) + " front side(s) could not be closed" : std::string();
+}
+
+//------------------------------------------------------------------------------
+bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& normals)
+{
+  // A loop that passes a point twice (a pinch) is split there into simple
+  // loops first. Each becomes the triangles (p[i], p[i + 1], c) round a new
+  // point c at its centre on the patch; made only if every loop has 3 to 16
+  // sides (or 2 along an edge that is no line: nothing between them) and
+  // every triangle faces along both the host normal at its c and its
+  // points' normals, with no angle below a degree.
+  std::vector<std::vector<int>> loops;
+  std::vector<std::vector<Vec>> loopNormals;
+  {
+    std::vector<int> stack;
+    std::vector<Vec> stackNormals;
+    std::unordered_map<int, std::size_t> at;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const int p = loop[i];
+      const auto found = at.find(p);
+      if (found == at.end())
+      {
+        at[p] = stack.size();
+        stack.push_back(p);
+        stackNormals.push_back(normals[i]);
+        continue;
+      }
+      // The stretch from p's first visit to here closes on its own.
+      const std::size_t j = found->second;
+      loops.emplace_back(stack.begin() + static_cast<std::ptrdiff_t>(j), stack.end());
+      loopNormals.emplace_back(
+        stackNormals.begin() + static_cast<std::ptrdiff_t>(j), stackNormals.end());
+      for (std::size_t k = j + 1; k < stack.size(); ++k)
+      {
+        at.erase(stack[k]);
+      }
+      stack.resize(j + 1);
+      stackNormals.resize(j + 1);
+      stackNormals[j] = normals[i]; // p now leaves along this visit's side
+    }
+    loops.push_back(stack);
+    loopNormals.push_back(stackNormals);
+  }
+  std::vector<vtkRemeshHostPoint> centres(loops.size());
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<int>& simple = loops[l];
+    const std::size_t n = simple.size();
+    if (n == 2 && !this->IsLineEdge(this->Locals[simple[0]].Global, this->Locals[simple[1]].Global))
+    {
+      continue; // two sides along one edge, facing each other
+    }
+    if (n < 3 || n > 16)
+    {
+      return false;
+    }
+    Vec centre(0, 0, 0);
+    for (int p : simple)
+    {
+      centre = centre + this->Locals[p].X;
+    }
+    centre = centre * (1.0 / static_cast<double>(n));
+    centres[l] = this->Locator.Project(&centre.x, this->Locals[simple[0]].Face);
+    if (centres[l].Face < 0)
+    {
+      return false;
+    }
+    Vec up;
+    this->Locator.Normal(centres[l].Face, centres[l].Bary, &up.x);
+    const Vec c(centres[l].X);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Vec& ax = this->Locals[simple[i]].X;
+      const Vec& bx = this->Locals[simple[(i + 1) % n]].X;
+      const Vec normal = (bx - ax).Cross(c - ax);
+      double smallest, largest;
+      Angles(ax, bx, c, smallest, largest);
+      if (normal.Dot(up) <= 0.0 ||
+          normal.Dot(loopNormals[l][i] + loopNormals[l][(i + 1) % n]) <= 0.0 || smallest < 1.0)
+      {
+        return false;
+      }
+    }
+  }
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<int>& simple = loops[l];
+    const std::size_t n = simple.size();
+    if (n < 3)
+    {
+      continue;
+    }
+    const vtkIdType global = this->Locals[this->NewPoint(centres[l])].Global;
+    ++this->Stats.FannedHoles;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->AddTriangle(
+        this->Locals[simple[i]].Global, this->Locals[simple[(i + 1) % n]].Global, global);
+      ++this->Stats.EarClipped;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -2333,7 +2482,8 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   std::string problem;
   // Developer aid: DSR_FRONT_DUMP=prefix writes each stuck front (triangles
   // and live sides) as prefix<patch>_<stage>.vtk (legacy VTK, ASCII), and
-  // says on stderr why a closed one was refused; DSR_FRONT_DUMP_NEAR=k keeps
+  // says on stderr why a closed one was refused and why each loop the hole
+  // closing leaves stays open; DSR_FRONT_DUMP_NEAR=k keeps
   // only the triangles within k grid cells of a live side (large patches).
   const char* dumpPrefix = std::getenv("DSR_FRONT_DUMP");
   auto dump = [&](const std::string& stage)
@@ -2403,10 +2553,6 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   };
   const bool closed = closeAll();
   dump("unclosed");
-  if (!closed)
-  {
-    return { false, problem };
-  }
   vtkRemeshStatus checked =
     CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
   if (checked.Ok && this->RejectTurnedTriangles)

@@ -51,6 +51,7 @@ public:
     vtkIdType EarClipped = 0;           ///< triangles made by the final hole closing
     vtkIdType Reopened = 0;             ///< times triangles around a stuck front were removed
     vtkIdType TurnRepairs = 0; ///< times a closed front was remeshed round triangles it turned over
+    vtkIdType FannedHoles = 0; ///< last holes closed as fans round a new point (no clean ears)
     vtkIdType DroppedDanglingLines = 0; ///< dangling lines the mesh closed over, given up
     vtkIdType DroppedInnerLines = 0;    ///< inner lines the front could not close round, given up
     vtkIdType Intersecting = 0; ///< patch meshes refused because their triangles intersect
@@ -66,6 +67,7 @@ public:
       this->EarClipped += other.EarClipped;
       this->Reopened += other.Reopened;
       this->TurnRepairs += other.TurnRepairs;
+      this->FannedHoles += other.FannedHoles;
       this->DroppedDanglingLines += other.DroppedDanglingLines;
       this->DroppedInnerLines += other.DroppedInnerLines;
       this->Intersecting += other.Intersecting;

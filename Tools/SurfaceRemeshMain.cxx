@@ -792,6 +792,7 @@ int main(int argc, char* argv[])
       report.Set("mesh", "ear_clipped", count("FrontEarClipped"));
       report.Set("mesh", "reopened", count("FrontReopened"));
       report.Set("mesh", "turn_repairs", count("FrontTurnRepairs"));
+      report.Set("mesh", "fanned_holes", count("FrontFannedHoles"));
       report.Set("mesh", "patch_retries", count("FrontPatchRetries"));
       report.Set("mesh", "local_remeshed_patches", count("LocalRemeshedPatches"));
       report.Set("features", "suppressed_ridge_edges", count("SuppressedRidgeEdges"));

@@ -350,6 +350,29 @@ TEST(SharedData, AClosedFrontWithATurnedTriangleIsRepairedRoundIt)
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
 }
 
+TEST(SharedData, ALastHoleWithoutCleanEarsIsClosedAsAFan)
+{
+  // The foot bones at d/50: the fronts of two patches left small holes round
+  // pinched and folded spots whose ears needed chords already meshed; both
+  // patches were meshed again at other sizes, then from their host faces
+  // (measured: 29 whole-patch retries, 2 such patches). Now such a hole is
+  // split at its pinches and closed as fans round new points (measured:
+  // 19 retries, none from the host faces).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("medical/footbones_vtk.ply", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_GE(result.Count("FrontFannedHoles"), 1.0);
+  EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+  EXPECT_LE(result.Count("FrontPatchRetries"), 24.0);
+  EXPECT_EQ(RemeshTestChecks::CountNonManifoldEdges(result.Mesh), 0);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
 {
   // The camel head scan is one patch with noisy ridges inside it. The front

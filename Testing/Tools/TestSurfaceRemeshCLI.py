@@ -657,7 +657,7 @@ class Suite:
             if key not in quality:
                 raise Failure("report has no quality.%s" % key)
         mesh = document.get("mesh", {})
-        for key in ("retries", "ear_clipped", "turn_repairs", "local_remeshed_patches",
+        for key in ("retries", "ear_clipped", "turn_repairs", "fanned_holes", "local_remeshed_patches",
                     "intersecting_patch_meshes"):
             if key not in mesh:
                 raise Failure("report has no mesh.%s" % key)
