@@ -2230,7 +2230,8 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
   // point c at its centre on the patch; made only if every loop has 3 to 16
   // sides (or 2 along an edge that is no line: nothing between them) and
   // every triangle faces along both the host normal at its c and its
-  // points' normals, with no angle below a degree.
+  // points' normals, with no angle below the front's last level's bound
+  // (2 degrees: below, on a noisy sphere, 1.7 degree slivers stayed).
   std::vector<std::vector<int>> loops;
   std::vector<std::vector<Vec>> loopNormals;
   {
@@ -2299,7 +2300,8 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
       double smallest, largest;
       Angles(ax, bx, c, smallest, largest);
       if (normal.Dot(up) <= 0.0 ||
-          normal.Dot(loopNormals[l][i] + loopNormals[l][(i + 1) % n]) <= 0.0 || smallest < 1.0)
+          normal.Dot(loopNormals[l][i] + loopNormals[l][(i + 1) % n]) <= 0.0 ||
+          smallest < this->Options.MinimumAngle * LevelAngle[Levels - 1])
       {
         return false;
       }
