@@ -80,6 +80,10 @@ const double LevelAngle[Levels] = { 1.0, 0.66, 0.4, 0.2, 0.066 }; // x MinimumAn
 const double LevelMaxAngle[Levels] = { 120.0, 140.0, 155.0, 168.0, 176.0 };
 const double LevelSearch[Levels] = { 1.5, 2.0, 2.5, 3.0, 3.5 };
 const double LevelMaxSide[Levels] = { 1.5, 1.8, 2.2, 2.6, 3.0 }; // x max(r, L)
+// Degrees: the smallest angle of a fan that closes a last hole, the first
+// try's last-level bound at the default MinimumAngle (with the retries'
+// lower bounds, a noisy sphere kept 1.7 degree slivers from fans).
+constexpr double FanSmallestAngle = 2.0;
 
 using Vec = vtkRemeshVector;
 
@@ -2230,8 +2234,7 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
   // point c at its centre on the patch; made only if every loop has 3 to 16
   // sides (or 2 along an edge that is no line: nothing between them) and
   // every triangle faces along both the host normal at its c and its
-  // points' normals, with no angle below the front's last level's bound
-  // (2 degrees: below, on a noisy sphere, 1.7 degree slivers stayed).
+  // points' normals, with no angle below FanSmallestAngle.
   std::vector<std::vector<int>> loops;
   std::vector<std::vector<Vec>> loopNormals;
   {
@@ -2301,7 +2304,7 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
       Angles(ax, bx, c, smallest, largest);
       if (normal.Dot(up) <= 0.0 ||
           normal.Dot(loopNormals[l][i] + loopNormals[l][(i + 1) % n]) <= 0.0 ||
-          smallest < this->Options.MinimumAngle * LevelAngle[Levels - 1])
+          smallest < FanSmallestAngle)
       {
         return false;
       }
