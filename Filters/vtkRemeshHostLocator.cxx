@@ -216,6 +216,13 @@ void vtkRemeshHostLocator::BuildNormals()
       }
     }
   }
+  // Their lengths once here, not at every Normal().
+  this->VertexNormalLengths.resize(this->VertexNormals.size() / 3);
+  for (std::size_t slot = 0; slot < this->VertexNormalLengths.size(); ++slot)
+  {
+    const double* v = this->VertexNormals.data() + 3 * slot;
+    this->VertexNormalLengths[slot] = std::sqrt(Dot(v, v));
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -241,15 +248,23 @@ void vtkRemeshHostLocator::Normal(vtkIdType face, const double bary[3], double n
   }
   const double* own = this->Host.GetFaceNormal(face);
   double sum[3] = { 0, 0, 0 };
+  // The face's corner slots: one look into CornerSlots, not one per corner.
+  const std::array<vtkIdType, 3>* split = nullptr;
+  if (!this->CornerSlots.empty())
+  {
+    const auto it = this->CornerSlots.find(face);
+    split = it != this->CornerSlots.end() ? &it->second : nullptr;
+  }
+  const vtkIdType* corners = this->Host.Triangles.data() + 3 * face;
   for (int k = 0; k < 3; ++k)
   {
-    const vtkIdType slot = this->Slot(face, k);
+    const vtkIdType slot = split && (*split)[k] >= 0 ? (*split)[k] : this->VertexSlot[corners[k]];
     if (slot < 0)
     {
       continue; // a face of another patch (should not happen)
     }
     const double* v = this->VertexNormals.data() + 3 * slot;
-    const double length = std::sqrt(Dot(v, v));
+    const double length = this->VertexNormalLengths[slot];
     for (int c = 0; c < 3 && length > 0.0; ++c)
     {
       sum[c] += bary[k] * v[c] / length;

@@ -134,6 +134,7 @@ private:
   vtkIdType Patch;
   std::vector<vtkIdType> Faces;      ///< the patch's host faces (octree cell -> host face)
   std::vector<double> VertexNormals; ///< 3 per patch vertex, built on first use
+  std::vector<double> VertexNormalLengths; ///< of each of VertexNormals
   std::vector<vtkIdType> VertexSlot; ///< host vertex -> patch vertex (or -1)
   /// Faces at a vertex with more than one side: the normal slot per corner
   /// (-1: the vertex's own slot).
