@@ -2558,6 +2558,10 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
   };
   const bool closed = closeAll();
   dump("unclosed");
+  if (!closed)
+  {
+    return { false, problem };
+  }
   vtkRemeshStatus checked =
     CheckPatchMesh(front, state.Dropped, triangles, first, this->ExpectedEulerCharacteristic);
   if (checked.Ok && this->RejectTurnedTriangles)

@@ -765,6 +765,10 @@ TEST(SharedData, ShortInnerLinesMergeBesideAPatchMeshedFromItsHostFaces)
   EXPECT_GE(result.Count("CollapsedShortLines"), 2.0);
   EXPECT_EQ(result.Count("ShortLineRetries"), 0.0);
   EXPECT_GE(result.Count("LocalRemeshedPatches"), 1.0);
+  // The warning says why the front failed: sides it could not close (not
+  // the check of a closed front, which an open one must not reach).
+  EXPECT_NE(result.Messages.find("front side(s) could not be closed"), std::string::npos)
+    << result.Messages;
   EXPECT_LT(result.Count("MaximumAngle"), 160.0);
   EXPECT_LE(result.Count("LowQualityFraction"), 0.002);
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
