@@ -2287,10 +2287,15 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
       centre = centre + this->Locals[p].X;
     }
     centre = centre * (1.0 / static_cast<double>(n));
-    centres[l] = this->Locator.Project(&centre.x, this->Locals[simple[0]].Face);
-    if (centres[l].Face < 0)
+    double reach = 0.0;
+    for (int p : simple)
     {
-      return false;
+      reach = std::max(reach, (this->Locals[p].X - centre).Norm());
+    }
+    centres[l] = this->Locator.Project(&centre.x, this->Locals[simple[0]].Face);
+    if (centres[l].Face < 0 || (Vec(centres[l].X) - centre).Norm() > reach)
+    {
+      return false; // no point of the patch near the hole's centre (a thin part's other sheet)
     }
     Vec up;
     this->Locator.Normal(centres[l].Face, centres[l].Bary, &up.x);
