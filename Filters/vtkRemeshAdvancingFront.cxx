@@ -264,6 +264,9 @@ public:
     return turned;
   }
   /// Appends the points of the live sides that are not interior points.
+  /// Line points of the loops closed as fans (FanFromCentre): where a
+  /// closed front then fails its check, the front was stuck there.
+  std::vector<vtkIdType> FannedLinePoints;
   void AppendStuckLinePoints(std::vector<vtkIdType>& out) const
   {
     for (int id : this->LiveSideIds())
@@ -2323,6 +2326,13 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
     {
       continue;
     }
+    for (int p : simple)
+    {
+      if (this->Locals[p].OnLine)
+      {
+        this->FannedLinePoints.push_back(this->Locals[p].Global);
+      }
+    }
     const vtkIdType global = this->Locals[this->NewPoint(centres[l])].Global;
     ++this->Stats.FannedHoles;
     for (std::size_t i = 0; i < n; ++i)
@@ -2604,6 +2614,14 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
       checked = { false,
         "its mesh has " + std::to_string(turned) + " triangle(s) turned against the surface" };
     }
+  }
+  if (!checked.Ok && this->StuckLinePoints)
+  {
+    // A mesh that closed only with fans and fails its check (a fan across a
+    // pinch can change the topology) was stuck at them: the inner lines
+    // there may be given up as where an open front stops.
+    this->StuckLinePoints->insert(
+      this->StuckLinePoints->end(), state.FannedLinePoints.begin(), state.FannedLinePoints.end());
   }
   if (!checked.Ok && dumpPrefix)
   {

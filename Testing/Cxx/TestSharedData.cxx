@@ -373,6 +373,28 @@ TEST(SharedData, ALastHoleWithoutCleanEarsIsClosedAsAFan)
   EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
 }
 
+TEST(SharedData, AFanThatChangesAPatchsTopologyMarksItsSpotAsStuck)
+{
+  // Suzanne at d/50: a small patch's front closes only with fans across a
+  // pinch, which leaves its mesh with Euler characteristic -2 instead of 0.
+  // Such a refused mesh now names the fans' line points as where the front
+  // got stuck, so the inner line there is given up as for an open front;
+  // before, the patch went through every size retry to its host faces
+  // (measured: 9 whole-patch retries, 1 patch from its host faces; now 6
+  // and none, one inner line given up).
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("defects/suzanne.obj", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.02);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+  EXPECT_GE(result.Count("DroppedInnerLines"), 1.0);
+  EXPECT_LE(result.Count("FrontPatchRetries"), 7.0);
+}
+
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
 {
   // The camel head scan is one patch with noisy ridges inside it. The front
