@@ -395,6 +395,27 @@ TEST(SharedData, AFanThatChangesAPatchsTopologyMarksItsSpotAsStuck)
   EXPECT_LE(result.Count("FrontPatchRetries"), 7.0);
 }
 
+TEST(SharedData, NoTriangleRunsAlongALineFromTheOtherSide)
+{
+  // A triangle may run along a line edge only the way the patch's own side
+  // of it does (a triangle across a line that bounds the patch once had
+  // left a live side running the wrong way along it). Without that rule
+  // the owl scan at d/100 was meshed again at another size (measured: 1
+  // whole-patch retry); with it, its first try closes.
+  vtkSmartPointer<vtkPolyData> input;
+  ReadSharedSurface("scan/owl_photogrammetry_vtk.vtp", input);
+  if (!input)
+  {
+    return; // skipped or failed
+  }
+  const RemeshTestChecks::Run result = RemeshAt(input, 0.01);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("FrontPatchRetries"), 0.0);
+  EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+  EXPECT_GT(result.Count("MeanQuality"), 0.98);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(SharedData, InnerRidgesOfAScanAreGivenUpRatherThanTheFront)
 {
   // The camel head scan is one patch with noisy ridges inside it. The front
