@@ -267,6 +267,17 @@ public:
   /// Line points of the loops closed as fans (FanFromCentre): where a
   /// closed front then fails its check, the front was stuck there.
   std::vector<vtkIdType> FannedLinePoints;
+  /// The line points among `locals` (local ids), as global ids.
+  void AppendLinePoints(const std::vector<int>& locals, std::vector<vtkIdType>& out) const
+  {
+    for (int p : locals)
+    {
+      if (p >= 0 && this->Locals[p].OnLine)
+      {
+        out.push_back(this->Locals[p].Global);
+      }
+    }
+  }
   void AppendStuckLinePoints(std::vector<vtkIdType>& out) const
   {
     for (int id : this->LiveSideIds())
@@ -2613,6 +2624,12 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     {
       checked = { false,
         "its mesh has " + std::to_string(turned) + " triangle(s) turned against the surface" };
+      // The front was stuck at them: their line points go where an open
+      // front's would, so an inner line there may be given up.
+      if (this->StuckLinePoints)
+      {
+        state.AppendLinePoints(corners, *this->StuckLinePoints);
+      }
     }
   }
   if (!checked.Ok && this->StuckLinePoints)

@@ -5,12 +5,14 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkCylinderSource.h"
 #include "vtkDelaunay2D.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkParametricDini.h"
 #include "vtkParametricFunctionSource.h"
@@ -148,6 +150,36 @@ vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
   sphere->SetThetaResolution(theta);
   sphere->SetPhiResolution(phi);
   return Copy(sphere);
+}
+
+vtkSmartPointer<vtkPolyData> NoisySphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(96);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->SetTolerance(0.0);
+  auto data = Copy(clean);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(7);
+  vtkPoints* points = data->GetPoints();
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    points->GetPoint(p, x);
+    const double r = vtkMath::Norm(x);
+    random->Next();
+    const double scale = 1.0 + 0.01 * (random->GetValue() - 0.5);
+    for (double& c : x)
+    {
+      c = c / r * scale;
+    }
+    points->SetPoint(p, x);
+  }
+  return data;
 }
 
 vtkSmartPointer<vtkPolyData> Torus()

@@ -24,6 +24,9 @@ vtkSmartPointer<vtkPolyData> TriangulatedCube();
 vtkSmartPointer<vtkPolyData> CappedCylinder(int resolution = 32);
 /// UV sphere from vtkSphereSource (triangles).
 vtkSmartPointer<vtkPolyData> Sphere(int theta = 32, int phi = 16);
+/// The unit sphere (96 x 48) with every point moved radially by up to 0.5%
+/// (seed 7): facet ridges everywhere, as bench/make_unseen_surfaces.py's.
+vtkSmartPointer<vtkPolyData> NoisySphere();
 /// Torus (genus 1) from vtkParametricTorus.
 vtkSmartPointer<vtkPolyData> Torus();
 /// Open unit square from vtkPlaneSource (quads), resolution x resolution.

@@ -219,6 +219,26 @@ TEST(DiscreteSurfaceRemesher, CubeGivesAClosedOrientedMeshOfGoodShape)
   EXPECT_EQ(patches.size(), 6u);
 }
 
+TEST(DiscreteSurfaceRemesher, ATurnedTriangleThatStaysMarksItsSpotAsStuck)
+{
+  // A noisy sphere at d/50: a front that closes with a triangle turned
+  // against the surface, which three repairs round it do not remove, now
+  // names that triangle's line points as where it got stuck, so the inner
+  // lines there are given up; before, the patch went through every size
+  // retry to its host faces (measured: 1 such patch, mean q 0.902, 92.9% of
+  // edges in the band; now none, 0.952 and 96.5%, 8 lines given up).
+  vtkNew<vtkDiscreteSurfaceRemesher> remesher;
+  remesher->SetInputData(RemeshTestShapes::NoisySphere());
+  remesher->SetRelativeEdgeLength(0.02);
+  remesher->SetMeasureFidelity(false);
+  const RemeshTestChecks::Run result = RemeshTestChecks::Update(remesher);
+  ASSERT_EQ(result.Errors, 0) << result.Message;
+  EXPECT_EQ(result.Count("LocalRemeshedPatches"), 0);
+  EXPECT_GE(result.Count("DroppedInnerLines"), 1.0);
+  EXPECT_GT(result.Count("MeanQuality"), 0.94);
+  EXPECT_TRUE(RemeshTestChecks::IsConsistentlyOriented(result.Mesh));
+}
+
 TEST(DiscreteSurfaceRemesher, TheSecondOutputHoldsTheLinesOfTheNewMesh)
 {
   // The cube's 12 edges as polylines on the new mesh's points: every
