@@ -207,9 +207,11 @@ void vtkRemeshHostLocator::BuildNormals()
   {
     const double* n = this->Host.GetFaceNormal(f);
     const double area = this->Host.FaceAreas[f];
+    vtkIdType slots[3];
+    this->Slots(f, slots);
     for (int k = 0; k < 3; ++k)
     {
-      double* v = this->VertexNormals.data() + 3 * this->Slot(f, k);
+      double* v = this->VertexNormals.data() + 3 * slots[k];
       for (int c = 0; c < 3; ++c)
       {
         v[c] += area * n[c];
@@ -226,17 +228,20 @@ void vtkRemeshHostLocator::BuildNormals()
 }
 
 //------------------------------------------------------------------------------
-vtkIdType vtkRemeshHostLocator::Slot(vtkIdType face, int k) const
+void vtkRemeshHostLocator::Slots(vtkIdType face, vtkIdType slots[3]) const
 {
+  // One look into CornerSlots for the three corners.
+  const std::array<vtkIdType, 3>* split = nullptr;
   if (!this->CornerSlots.empty())
   {
     const auto it = this->CornerSlots.find(face);
-    if (it != this->CornerSlots.end() && it->second[k] >= 0)
-    {
-      return it->second[k];
-    }
+    split = it != this->CornerSlots.end() ? &it->second : nullptr;
   }
-  return this->VertexSlot[this->Host.Triangles[3 * face + k]];
+  const vtkIdType* corners = this->Host.Triangles.data() + 3 * face;
+  for (int k = 0; k < 3; ++k)
+  {
+    slots[k] = split && (*split)[k] >= 0 ? (*split)[k] : this->VertexSlot[corners[k]];
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -248,17 +253,11 @@ void vtkRemeshHostLocator::Normal(vtkIdType face, const double bary[3], double n
   }
   const double* own = this->Host.GetFaceNormal(face);
   double sum[3] = { 0, 0, 0 };
-  // The face's corner slots: one look into CornerSlots, not one per corner.
-  const std::array<vtkIdType, 3>* split = nullptr;
-  if (!this->CornerSlots.empty())
-  {
-    const auto it = this->CornerSlots.find(face);
-    split = it != this->CornerSlots.end() ? &it->second : nullptr;
-  }
-  const vtkIdType* corners = this->Host.Triangles.data() + 3 * face;
+  vtkIdType slots[3];
+  this->Slots(face, slots);
   for (int k = 0; k < 3; ++k)
   {
-    const vtkIdType slot = split && (*split)[k] >= 0 ? (*split)[k] : this->VertexSlot[corners[k]];
+    const vtkIdType slot = slots[k];
     if (slot < 0)
     {
       continue; // a face of another patch (should not happen)

@@ -140,7 +140,7 @@ private:
   /// (-1: the vertex's own slot).
   std::unordered_map<vtkIdType, std::array<vtkIdType, 3>> CornerSlots;
   void BuildNormals();
-  vtkIdType Slot(vtkIdType face, int k) const; ///< normal slot of a face corner
+  void Slots(vtkIdType face, vtkIdType slots[3]) const; ///< normal slots of a face's corners
   vtkSmartPointer<vtkCellLocator> Octree;
   /// Scratch cell of the octree queries, made with the octree: a
   /// vtkGenericCell per query cost more than the query itself.
