@@ -263,11 +263,10 @@ public:
     }
     return turned;
   }
-  /// Appends the points of the live sides that are not interior points.
-  /// Line points of the loops closed as fans (FanFromCentre): where a
-  /// closed front then fails its check, the front was stuck there.
-  std::vector<vtkIdType> FannedLinePoints;
-  /// The line points among `locals` (local ids), as global ids.
+  /// The points (local ids) of the loops closed as fans (FanFromCentre):
+  /// where a closed front then fails its check, the front was stuck there.
+  std::vector<int> FannedPoints;
+  /// Appends the line points among `locals` (local ids), as global ids.
   void AppendLinePoints(const std::vector<int>& locals, std::vector<vtkIdType>& out) const
   {
     for (int p : locals)
@@ -278,18 +277,16 @@ public:
       }
     }
   }
+  /// Appends the points of the live sides that are not interior points.
   void AppendStuckLinePoints(std::vector<vtkIdType>& out) const
   {
+    std::vector<int> ends;
     for (int id : this->LiveSideIds())
     {
-      for (const int p : { this->Sides[id].A, this->Sides[id].B })
-      {
-        if (this->IsLinePoint(this->Locals[p].Global))
-        {
-          out.push_back(this->Locals[p].Global);
-        }
-      }
+      ends.push_back(this->Sides[id].A);
+      ends.push_back(this->Sides[id].B);
     }
+    this->AppendLinePoints(ends, out);
   }
 
 private:
@@ -2337,13 +2334,7 @@ bool Front::FanFromCentre(const std::vector<int>& loop, const std::vector<Vec>& 
     {
       continue;
     }
-    for (int p : simple)
-    {
-      if (this->Locals[p].OnLine)
-      {
-        this->FannedLinePoints.push_back(this->Locals[p].Global);
-      }
-    }
+    this->FannedPoints.insert(this->FannedPoints.end(), simple.begin(), simple.end());
     const vtkIdType global = this->Locals[this->NewPoint(centres[l])].Global;
     ++this->Stats.FannedHoles;
     for (std::size_t i = 0; i < n; ++i)
@@ -2637,8 +2628,7 @@ vtkRemeshStatus vtkRemeshAdvancingFront::Execute(vtkRemeshHostLocator& locator,
     // A mesh that closed only with fans and fails its check (a fan across a
     // pinch can change the topology) was stuck at them: the inner lines
     // there may be given up as where an open front stops.
-    this->StuckLinePoints->insert(
-      this->StuckLinePoints->end(), state.FannedLinePoints.begin(), state.FannedLinePoints.end());
+    state.AppendLinePoints(state.FannedPoints, *this->StuckLinePoints);
   }
   if (!checked.Ok && dumpPrefix)
   {
