@@ -8,11 +8,13 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPointData.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <utility>
@@ -76,6 +78,17 @@ double Count(vtkPolyData* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array ? array->GetTuple1(0) : -1.0;
+}
+
+double TriangleQuality(const double a[3], const double b[3], const double c[3])
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  double n[3];
+  vtkMath::Cross(u, v, n);
+  const double sum = vtkMath::Distance2BetweenPoints(a, b) + vtkMath::Distance2BetweenPoints(b, c) +
+                     vtkMath::Distance2BetweenPoints(c, a);
+  return 2.0 * std::sqrt(3.0) * vtkMath::Norm(n) / sum;
 }
 
 Run Update(vtkAlgorithm* filter)

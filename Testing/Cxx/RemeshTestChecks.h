@@ -35,6 +35,9 @@ public:
 /// A single value of the output's field data (NumberOfPatches, ...); -1 if absent.
 double Count(vtkPolyData* data, const char* name);
 
+/// The triangle quality, 4 sqrt(3) A / (l1^2 + l2^2 + l3^2).
+double TriangleQuality(const double a[3], const double b[3], const double c[3]);
+
 /// One run of a filter: a deep copy of its first output and its messages.
 struct Run
 {

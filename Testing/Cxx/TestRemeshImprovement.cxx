@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
 // SPDX-License-Identifier: BSD-3-Clause
+#include "RemeshTestChecks.h"
 #include "RemeshTestShapes.h"
 #include "RemeshTestStages.h"
-#include "vtkMath.h"
 #include "vtkRemeshEdgeSet.h"
 #include "vtkRemeshImprovement.h"
 #include "vtkRemeshTypes.h"
@@ -100,7 +100,7 @@ TEST(RemeshImprovement, AValenceSwapUndoesAFlippedEdgeOfARegularLattice)
 
 namespace
 {
-// Mean and smallest of 4 sqrt(3) A / (l1^2 + l2^2 + l3^2) over the triangles.
+// Mean and smallest of the triangles' quality (RemeshTestChecks::TriangleQuality).
 std::pair<double, double> MeanAndWorstQuality(const vtkRemeshMeshPoints& points,
   const std::vector<vtkIdType>& triangles)
 {
@@ -108,21 +108,9 @@ std::pair<double, double> MeanAndWorstQuality(const vtkRemeshMeshPoints& points,
   const std::size_t count = triangles.size() / 3;
   for (std::size_t t = 0; t < count; ++t)
   {
-    const double* x[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      x[k] = points.GetPoint(triangles[3 * t + k]);
-    }
-    double u[3], v[3], w[3], n[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      u[c] = x[1][c] - x[0][c];
-      v[c] = x[2][c] - x[0][c];
-      w[c] = x[2][c] - x[1][c];
-    }
-    vtkMath::Cross(u, v, n);
-    const double q = 2.0 * std::sqrt(3.0) * vtkMath::Norm(n) /
-                     (vtkMath::Dot(u, u) + vtkMath::Dot(v, v) + vtkMath::Dot(w, w));
+    const double q = RemeshTestChecks::TriangleQuality(points.GetPoint(triangles[3 * t]),
+      points.GetPoint(triangles[3 * t + 1]),
+      points.GetPoint(triangles[3 * t + 2]));
     sum += q;
     worst = std::min(worst, q);
   }

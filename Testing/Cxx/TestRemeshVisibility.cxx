@@ -1,5 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) the DiscreteSurfaceRemesher authors
 // SPDX-License-Identifier: BSD-3-Clause
+#include "RemeshTestChecks.h"
 #include "RemeshTestShapes.h"
 #include "RemeshTestStages.h"
 #include "vtkRemeshHostLocator.h"
@@ -8,7 +9,6 @@
 #include "vtkRemeshSizingField.h"
 #include "vtkRemeshVisibility.h"
 
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
@@ -108,17 +108,10 @@ Fronts MeshWith(vtkPolyData* input, double h, bool fromCurvature)
   const std::size_t count = triangles.size() / 3;
   for (std::size_t t = 0; t < count; ++t)
   {
-    const double* a = points.GetPoint(triangles[3 * t]);
-    const double* b = points.GetPoint(triangles[3 * t + 1]);
-    const double* c = points.GetPoint(triangles[3 * t + 2]);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double n[3];
-    vtkMath::Cross(u, v, n);
-    const double sum = vtkMath::Distance2BetweenPoints(a, b) +
-                       vtkMath::Distance2BetweenPoints(b, c) +
-                       vtkMath::Distance2BetweenPoints(c, a);
-    fronts.MeanQuality += 2.0 * std::sqrt(3.0) * vtkMath::Norm(n) / sum / count;
+    fronts.MeanQuality += RemeshTestChecks::TriangleQuality(points.GetPoint(triangles[3 * t]),
+                            points.GetPoint(triangles[3 * t + 1]),
+                            points.GetPoint(triangles[3 * t + 2])) /
+                          count;
   }
   return fronts;
 }
